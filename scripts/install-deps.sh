@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages silo needs; does nothing when they are all present.
+# Run as root (or with sudo). Only Debian's package registry is needed.
+set -euo pipefail
+packages=(
+  build-essential cmake pkgconf                          # toolchain
+  libgtest-dev libgmock-dev libbenchmark-dev             # tests
+  libeigen3-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libfmt-dev  # engine, scene files, CLI
+  libhdf5-dev hdf5-tools                                 # the run store
+  libfftw3-dev                                           # spectra in analysis/
+  libosmesa6-dev libvtk9-dev libpng-dev fonts-dejavu-core ffmpeg   # headless rendering and movies
+  libimgui-dev libglfw3-dev xvfb xauth                   # the GUI and its test under a virtual display
+  lammps openmpi-bin                                     # the reference peer for bench/
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+[ "$(id -u)" -ne 0 ] && SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq "${missing[@]}"

@@ -1,0 +1,129 @@
+// The contact model of docs/PHYSICS.md (LAMMPS pair_style granular:
+//   hertz/material E damp nu damping coeff_restitution tangential mindlin NULL 1.0 mu),
+// every formula in one place. Particle-particle and particle-wall contacts both call
+// `hertz_mindlin`; a wall is a body of the same material with infinite radius and mass
+// (R* = R_i, m* = m_i), so only the effective radius, mass and torque arm differ.
+#pragma once
+#include <cmath>
+
+namespace silo::sim {
+
+// Material constants shared by every contact of a scene (one material).
+struct ContactMaterial {
+  double kn_coeff = 0;   // (4/3) E*            -> k_n a is the normal stiffness
+  double kt_coeff = 0;   // 8 G*                -> k_t = 8 G* a
+  double eta0 = 0;       // damping prefactor for coeff_restitution
+  double friction = 0;   // mu
+};
+
+// E* = [(1-nu_i^2)/E_i + (1-nu_j^2)/E_j]^-1, here with i and j of the same material.
+inline double effective_youngs_modulus(double E, double nu) { return 1.0 / (2.0 * (1.0 - nu * nu) / E); }
+
+// G* = [2(2-nu_i)(1+nu_i)/E_i + 2(2-nu_j)(1+nu_j)/E_j]^-1, same material.
+inline double effective_shear_modulus(double E, double nu) {
+  return 1.0 / (4.0 * (2.0 - nu) * (1.0 + nu) / E);
+}
+
+// eta0 = sqrt(5) (-ln e) / sqrt(pi^2 + ln^2 e)   (0.293195 for e = 0.66)
+inline double damping_prefactor(double restitution) {
+  const double l = std::log(restitution);
+  return std::sqrt(5.0) * (-l) / std::sqrt(M_PI * M_PI + l * l);
+}
+
+inline ContactMaterial make_material(double E, double nu, double restitution, double mu) {
+  ContactMaterial m;
+  m.kn_coeff = 4.0 / 3.0 * effective_youngs_modulus(E, nu);
+  m.kt_coeff = 8.0 * effective_shear_modulus(E, nu);
+  m.eta0 = damping_prefactor(restitution);
+  m.friction = mu;
+  return m;
+}
+
+// Geometry and kinematics of one contact, as seen from body i.
+struct ContactInput {
+  double nx, ny, nz;        // unit normal from j (or the wall) to i
+  double delta;             // overlap, > 0
+  double reff;              // R* (R_i R_j/(R_i+R_j), or R_i for a wall)
+  double meff;              // m* (m_i m_j/(m_i+m_j), or m_i for a wall)
+  double vrx, vry, vrz;     // v_i - v_j (or v_i - v_wall)
+  double wrx, wry, wrz;     // R_i w_i + R_j w_j (or R_i w_i for a wall)
+};
+
+// Result: force on i (j gets the opposite) and n x F_t, from which each torque follows:
+// tau_i = -arm_i (n x F_t), with arm_i = R_i - delta/2 for a pair and R_i for a wall.
+struct ContactOutput {
+  double fx, fy, fz;
+  double cx, cy, cz;        // n x F_t
+  double fn;                // signed normal force magnitude F_n (elastic + damping)
+};
+
+// One Hertz-Mindlin contact step. `h` is the tangential history xi (3 components), updated in place.
+inline ContactOutput hertz_mindlin(const ContactMaterial& mat, const ContactInput& c, double dt, double* h) {
+  // a = sqrt(R* delta);  normal elastic F_ne = k_n a delta with k_n = (4/3) E*
+  const double a = std::sqrt(c.reff * c.delta);
+  const double kna = mat.kn_coeff * a;
+  const double fne = kna * c.delta;
+  // eta_n = eta0 sqrt(m* k_n a);  F_n = F_ne - eta_n v_n
+  const double eta_n = mat.eta0 * std::sqrt(c.meff * kna);
+  const double vn = c.vrx * c.nx + c.vry * c.ny + c.vrz * c.nz;
+  const double fn = fne - eta_n * vn;
+
+  // v_t = v_r - (v_r . n) n - (R_i w_i + R_j w_j) x n
+  const double vtx = c.vrx - vn * c.nx - (c.wry * c.nz - c.wrz * c.ny);
+  const double vty = c.vry - vn * c.ny - (c.wrz * c.nx - c.wrx * c.nz);
+  const double vtz = c.vrz - vn * c.nz - (c.wrx * c.ny - c.wry * c.nx);
+
+  // 1. rotate xi into the current tangent plane, keeping its length
+  double hx = h[0], hy = h[1], hz = h[2];
+  const double hn = hx * c.nx + hy * c.ny + hz * c.nz;
+  if (hn != 0.0) {
+    const double len2 = hx * hx + hy * hy + hz * hz;
+    hx -= hn * c.nx;
+    hy -= hn * c.ny;
+    hz -= hn * c.nz;
+    const double plen2 = hx * hx + hy * hy + hz * hz;
+    const double scale = plen2 > 0.0 ? std::sqrt(len2 / plen2) : 0.0;
+    hx *= scale;
+    hy *= scale;
+    hz *= scale;
+  }
+  // 2. xi += v_t dt
+  hx += vtx * dt;
+  hy += vty * dt;
+  hz += vtz * dt;
+  // 3. F_t = -k_t xi - eta_t v_t,  k_t = 8 G* a,  eta_t = 1.0 * eta_n
+  const double kt = mat.kt_coeff * a;
+  const double eta_t = eta_n;
+  double ftx = -kt * hx - eta_t * vtx;
+  double fty = -kt * hy - eta_t * vty;
+  double ftz = -kt * hz - eta_t * vtz;
+  // 4. Coulomb: if |F_t| > mu |F_n|: xi = -(F_scrit F_t/|F_t| + eta_t v_t)/k_t, F_t scaled to F_scrit
+  const double fscrit = mat.friction * std::fabs(fn);
+  const double ft2 = ftx * ftx + fty * fty + ftz * ftz;
+  if (ft2 > fscrit * fscrit) {
+    const double ft = std::sqrt(ft2);
+    const double s = fscrit / ft;
+    ftx *= s;
+    fty *= s;
+    ftz *= s;
+    hx = -(ftx + eta_t * vtx) / kt;
+    hy = -(fty + eta_t * vty) / kt;
+    hz = -(ftz + eta_t * vtz) / kt;
+  }
+  h[0] = hx;
+  h[1] = hy;
+  h[2] = hz;
+
+  ContactOutput out;
+  out.fx = fn * c.nx + ftx;
+  out.fy = fn * c.ny + fty;
+  out.fz = fn * c.nz + ftz;
+  // n x F_t
+  out.cx = c.ny * ftz - c.nz * fty;
+  out.cy = c.nz * ftx - c.nx * ftz;
+  out.cz = c.nx * fty - c.ny * ftx;
+  out.fn = fn;
+  return out;
+}
+
+}  // namespace silo::sim

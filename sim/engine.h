@@ -1,0 +1,123 @@
+// Engine: the DEM silo of docs/PHYSICS.md. One step is velocity Verlet as LAMMPS
+// `fix nve/sphere`:
+//   1. half kick  v += dt/2 F/m,  w += dt/2 T/I;  drift  x += dt v
+//   2. neighbours: rebuild the list when a particle moved more than skin/2, or one left the silo
+//   3. contacts:   pair forces (Hertz-Mindlin, contact_model.h), gathered per particle in tag order
+//   4. walls:      side, front/back, bottom with outlet corners, plug; gravity
+//   5. half kick  v += dt/2 F/m,  w += dt/2 T/I
+// Each phase is timed into `PhaseTimes`. The protocol (settle with the plug in, open, drain) is
+// driven from outside through settle_step()/open_outlet()/step(); see protocol.h.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sim/checkpoint.h"
+#include "sim/config.h"
+#include "sim/contact_model.h"
+#include "sim/neighbor_list.h"
+#include "sim/particles.h"
+#include "sim/silo_geometry.h"
+#include "sim/snapshot.h"
+
+namespace silo::sim {
+
+// A run that cannot go on: NaN, a particle through a wall, an overlap beyond the model's range.
+class SimError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Wall-clock seconds spent in each named phase since the last reset.
+struct PhaseTimes {
+  double neighbours_s = 0, contacts_s = 0, walls_s = 0, integration_s = 0, checks_s = 0;
+  double total() const { return neighbours_s + contacts_s + walls_s + integration_s + checks_s; }
+};
+
+struct ExitRecord {
+  std::int32_t tag;
+  double time_s;
+};
+
+class Engine {
+ public:
+  // Creates the particles with the protocol's init method (plug closed).
+  explicit Engine(const SimConfig& cfg);
+  // Continues from a checkpoint (same config).
+  Engine(const SimConfig& cfg, const Checkpoint& cp);
+
+  void step(int n = 1);                 // advance n steps
+  void open_outlet();                   // remove the plug at once
+  void set_settle_damping(double per_s) { settle_damping_ = per_s; }  // temporary drag (0 = off)
+  void set_gravity_g(double g);         // live change (GUI)
+  void set_youngs_modulus(double E);    // live change (GUI)
+  void reset_clock();                   // time and step back to zero (at the opening)
+  void refresh_forces();                // recompute forces at the current state, histories untouched
+
+  double time_s() const { return time_; }
+  std::int64_t step_count() const { return step_; }
+  bool outlet_open() const { return !geom_.plug_closed; }
+  std::size_t particle_count() const { return p_.size(); }
+  const Particles& particles() const { return p_; }
+  const SimConfig& config() const { return cfg_; }
+  const SiloGeometry& geometry() const { return geom_; }
+  const NeighborList& neighbours() const { return nl_; }
+  const std::vector<ExitRecord>& exits() const { return exits_; }
+
+  double kinetic_energy_j() const;      // translational + rotational, summed in tag order
+  double max_overlap_ratio() const;     // max delta/R over pair and wall contacts at the last evaluation
+  double max_overlap_seen() const { return max_overlap_seen_; }
+  std::uint64_t state_hash() const;     // hash of the tag-ordered state (positions, velocities, spins, histories)
+  Snapshot snapshot() const;            // copy in tag order, with contact counts, overlaps, virials
+  Checkpoint checkpoint() const;
+
+  PhaseTimes& phase_times() { return times_; }
+  void set_sort_every(int rebuilds) { sort_every_ = rebuilds; }
+  // Below this many particles the loops run on one thread (the fork/join would cost more).
+  void set_parallel_threshold(int n) { parallel_threshold_ = n; nl_.parallel_threshold = n; }
+  std::function<void(const std::string&)> on_warning;  // warnings (overlap beyond Hertz validity, ...)
+
+  // Stability limit of the time step for this scene: 0.2 of the Rayleigh time
+  // t_R = pi R sqrt(rho/G_s) / (0.1631 nu + 0.8766), G_s = E / (2 (1 + nu)).
+  static double rayleigh_time_s(const SimConfig& cfg);
+  static double max_stable_dt_s(const SimConfig& cfg);
+
+  static constexpr int kCheckInterval = 50;       // steps between NaN / escape / overlap checks
+  static constexpr double kHertzValidity = 0.1;   // delta/R beyond which Hertz is outside its validity (warning)
+  static constexpr double kOverlapLimit = 1.0;    // delta/R at which centres are closer than R: the run stops
+
+ private:
+  SimConfig cfg_;
+  SiloGeometry geom_;
+  ContactMaterial mat_;
+  Particles p_;
+  NeighborList nl_;
+  CellGrid grid_;
+  double cutoff_ = 0;
+  double time_ = 0;
+  std::int64_t step_ = 0;
+  std::int32_t max_tag_ = 0;
+  double gravity_ = 0;           // m/s^2 along -y
+  double settle_damping_ = 0;    // 1/s
+  int sort_every_ = 20;
+  int parallel_threshold_ = 2048;
+  double max_overlap_seen_ = 0;
+  bool warned_overlap_ = false;
+  std::vector<ExitRecord> exits_;
+  PhaseTimes times_;
+  std::uint64_t rng_state_ = 0;
+
+  void setup_geometry();
+  void rebuild();
+  void compute_forces();
+  void pair_forces();
+  void gather_pair_forces();
+  void wall_forces();
+  bool first_half(double* max_disp2, bool finish_previous);  // true if a particle crossed the exit plane
+  void second_half();
+  void check_state();
+};
+
+}  // namespace silo::sim

@@ -1,0 +1,224 @@
+// Engine state views: energies, hashes, snapshots, checkpoints and the run-time checks.
+// Every view is computed in tag order so that it does not depend on memory order.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <sstream>
+
+#include "sim/engine.h"
+
+namespace silo::sim {
+namespace {
+
+// Memory index of every tag (-1 where the tag has left).
+std::vector<std::int32_t> index_by_tag(const Particles& p, std::int32_t max_tag) {
+  std::vector<std::int32_t> idx(max_tag, -1);
+  for (std::size_t i = 0; i < p.size(); ++i) idx[p.tag[i]] = static_cast<std::int32_t>(i);
+  return idx;
+}
+
+struct Fnv {
+  std::uint64_t h = 1469598103934665603ULL;
+  void add(const void* data, std::size_t n) {
+    const auto* b = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < n; ++k) h = (h ^ b[k]) * 1099511628211ULL;
+  }
+  void add(double v) { add(&v, sizeof v); }
+};
+
+}  // namespace
+
+// E_k = sum_i 1/2 m v^2 + 1/2 I w^2, summed in tag order.
+double Engine::kinetic_energy_j() const {
+  const auto idx = index_by_tag(p_, max_tag_);
+  double e = 0.0;
+  for (std::int32_t i : idx) {
+    if (i < 0) continue;
+    const double m = p_.mass[i], I = 0.4 * m * p_.radius[i] * p_.radius[i];
+    e += 0.5 * m * (p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i] + p_.vz[i] * p_.vz[i]) +
+         0.5 * I * (p_.wx[i] * p_.wx[i] + p_.wy[i] * p_.wy[i] + p_.wz[i] * p_.wz[i]);
+  }
+  return e;
+}
+
+double Engine::max_overlap_ratio() const {
+  double m = 0.0;
+  for (std::size_t k = 0; k < nl_.pair_count(); ++k) {
+    const double rmin = std::min(p_.radius[nl_.pi[k]], p_.radius[nl_.pj[k]]);
+    m = std::max(m, 2.0 * nl_.phalf_delta[k] / rmin);
+  }
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    const double R = p_.radius[i];
+    double d = std::max(R - p_.x[i], R - (geom_.width - p_.x[i]));
+    if (geom_.has_depth_walls) d = std::max({d, R - p_.z[i], R - (geom_.depth - p_.z[i])});
+    d = std::max(d, R - closest_bottom(geom_, p_.x[i], p_.y[i]).distance);
+    m = std::max(m, d / R);
+  }
+  return m;
+}
+
+std::uint64_t Engine::state_hash() const {
+  const auto idx = index_by_tag(p_, max_tag_);
+  Fnv f;
+  f.add(&step_, sizeof step_);
+  for (std::int32_t i : idx) {
+    if (i < 0) continue;
+    f.add(&p_.tag[i], sizeof(std::int32_t));
+    for (const auto* a : {&p_.x, &p_.y, &p_.z, &p_.vx, &p_.vy, &p_.vz, &p_.wx, &p_.wy, &p_.wz}) f.add((*a)[i]);
+    f.add(&p_.wall_history[static_cast<std::size_t>(i) * kWallSlots * 3], sizeof(double) * kWallSlots * 3);
+  }
+  for (const auto& e : exits_) {
+    f.add(&e.tag, sizeof e.tag);
+    f.add(e.time_s);
+  }
+  return f.h;
+}
+
+Snapshot Engine::snapshot() const {
+  Snapshot s;
+  s.time_s = time_;
+  s.step = step_;
+  s.outlet_open = outlet_open();
+  s.discharged = static_cast<std::int64_t>(exits_.size());
+  const std::size_t n = p_.size();
+  // Contact counts, overlaps and virials per memory index, then copied out in tag order.
+  std::vector<std::int32_t> contacts(n, 0);
+  std::vector<double> overlap(n, 0.0), virial(n, 0.0);
+  for (std::size_t k = 0; k < nl_.pair_count(); ++k) {
+    const double hd = nl_.phalf_delta[k];
+    if (hd <= 0.0) continue;
+    const int i = nl_.pi[k], j = nl_.pj[k];
+    const double dx = p_.x[i] - p_.x[j], dy = p_.y[i] - p_.y[j], dz = p_.z[i] - p_.z[j];
+    const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+    // F_n = F . n (F_t is perpendicular to n), compression positive.
+    const double fn = (nl_.pfx[k] * dx + nl_.pfy[k] * dy + nl_.pfz[k] * dz) / r;
+    ++contacts[i];
+    ++contacts[j];
+    overlap[i] = std::max(overlap[i], 2.0 * hd / p_.radius[i]);
+    overlap[j] = std::max(overlap[j], 2.0 * hd / p_.radius[j]);
+    virial[i] += (p_.radius[i] - hd) * fn;
+    virial[j] += (p_.radius[j] - hd) * fn;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const double R = p_.radius[i];
+    const double deltas[] = {R - p_.x[i], R - (geom_.width - p_.x[i]),
+                             geom_.has_depth_walls ? R - p_.z[i] : 0.0,
+                             geom_.has_depth_walls ? R - (geom_.depth - p_.z[i]) : 0.0,
+                             R - closest_bottom(geom_, p_.x[i], p_.y[i]).distance};
+    for (double d : deltas) {
+      if (d <= 0.0) continue;
+      overlap[i] = std::max(overlap[i], d / R);
+      // Hertz elastic part only (the damping part needs the contact's velocity).
+      const double fne = mat_.kn_coeff * std::sqrt(R * d) * d;
+      virial[i] += (R - d) * fne;
+    }
+  }
+  const auto idx = index_by_tag(p_, max_tag_);
+  s.tag.reserve(n);
+  for (std::int32_t i : idx) {
+    if (i < 0) continue;
+    s.tag.push_back(p_.tag[i]);
+    s.x.push_back(p_.x[i]); s.y.push_back(p_.y[i]); s.z.push_back(p_.z[i]);
+    s.vx.push_back(p_.vx[i]); s.vy.push_back(p_.vy[i]); s.vz.push_back(p_.vz[i]);
+    s.radius.push_back(p_.radius[i]);
+    s.contacts.push_back(contacts[i]);
+    s.overlap_max_ratio.push_back(overlap[i]);
+    s.virial_trace_n_m.push_back(virial[i]);
+  }
+  return s;
+}
+
+Checkpoint Engine::checkpoint() const {
+  Checkpoint c;
+  c.step = step_;
+  c.time_s = time_;
+  c.outlet_open = outlet_open();
+  c.rng_state = rng_state_;
+  const auto idx = index_by_tag(p_, max_tag_);
+  for (std::int32_t i : idx) {
+    if (i < 0) continue;
+    c.tag.push_back(p_.tag[i]);
+    c.radius.push_back(p_.radius[i]);
+    c.x.push_back(p_.x[i]); c.y.push_back(p_.y[i]); c.z.push_back(p_.z[i]);
+    c.vx.push_back(p_.vx[i]); c.vy.push_back(p_.vy[i]); c.vz.push_back(p_.vz[i]);
+    c.wx.push_back(p_.wx[i]); c.wy.push_back(p_.wy[i]); c.wz.push_back(p_.wz[i]);
+    c.fx.push_back(p_.fx[i]); c.fy.push_back(p_.fy[i]); c.fz.push_back(p_.fz[i]);
+    c.tx.push_back(p_.tx[i]); c.ty.push_back(p_.ty[i]); c.tz.push_back(p_.tz[i]);
+    const double* h = &p_.wall_history[static_cast<std::size_t>(i) * kWallSlots * 3];
+    c.wall_history.insert(c.wall_history.end(), h, h + kWallSlots * 3);
+  }
+  // Touching pairs with their histories, sorted by (tag_a, tag_b).
+  std::vector<std::size_t> ks;
+  for (std::size_t k = 0; k < nl_.pair_count(); ++k)
+    if (nl_.hx[k] != 0.0 || nl_.hy[k] != 0.0 || nl_.hz[k] != 0.0) ks.push_back(k);
+  std::sort(ks.begin(), ks.end(), [&](std::size_t a, std::size_t b) {
+    return std::pair(nl_.tag_i[a], nl_.tag_j[a]) < std::pair(nl_.tag_i[b], nl_.tag_j[b]);
+  });
+  for (std::size_t k : ks) {
+    c.pair_tag_a.push_back(nl_.tag_i[k]);
+    c.pair_tag_b.push_back(nl_.tag_j[k]);
+    c.pair_history.insert(c.pair_history.end(), {nl_.hx[k], nl_.hy[k], nl_.hz[k]});
+  }
+  for (const auto& e : exits_) {
+    c.exit_tag.push_back(e.tag);
+    c.exit_time_s.push_back(e.time_s);
+  }
+  return c;
+}
+
+// Checks that stop a run that has gone wrong, naming the step, the particle and the value:
+// a non-finite state, a particle outside the silo other than through the outlet, an overlap
+// beyond the model's range. Overlaps beyond Hertz's validity (delta/R > 0.1) warn once.
+void Engine::check_state() {
+  auto fail = [&](std::int32_t tag, const std::string& what) {
+    std::ostringstream s;
+    s << "step " << step_ << " (t = " << time_ << " s): particle " << tag << " " << what;
+    throw SimError(s.str());
+  };
+  const std::size_t n = p_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double v[] = {p_.x[i], p_.y[i], p_.z[i], p_.vx[i], p_.vy[i], p_.vz[i], p_.wx[i], p_.wy[i], p_.wz[i]};
+    for (double a : v)
+      if (!std::isfinite(a)) {
+        std::ostringstream s;
+        s << "has a non-finite state: x = (" << p_.x[i] << ", " << p_.y[i] << ", " << p_.z[i] << ") m, v = (" << p_.vx[i]
+          << ", " << p_.vy[i] << ", " << p_.vz[i] << ") m/s; the time step may be unstable";
+        fail(p_.tag[i], s.str());
+      }
+    const double x = p_.x[i], y = p_.y[i], z = p_.z[i];
+    const bool in_outlet = !geom_.plug_closed && x > geom_.outlet_left && x < geom_.outlet_right;
+    const bool outside = x < 0.0 || x > geom_.width || y > geom_.height + 10 * cfg_.diameter_m ||
+                         (y < 0.0 && !in_outlet) || (geom_.has_depth_walls && (z < 0.0 || z > geom_.depth));
+    if (outside) {
+      std::ostringstream where;
+      where << "left the silo through a wall: x = (" << x << ", " << y << ", " << z << ") m";
+      fail(p_.tag[i], where.str());
+    }
+  }
+  const double ratio = max_overlap_ratio();
+  max_overlap_seen_ = std::max(max_overlap_seen_, ratio);
+  if (ratio >= kOverlapLimit) {
+    // Find the particle for the message.
+    for (std::size_t k = 0; k < nl_.pair_count(); ++k) {
+      const double r = 2.0 * nl_.phalf_delta[k] / std::min(p_.radius[nl_.pi[k]], p_.radius[nl_.pj[k]]);
+      if (r >= kOverlapLimit) {
+        std::ostringstream s;
+        s << "overlaps particle " << nl_.tag_j[k] << " by delta/R = " << r
+          << ", beyond the contact model's range (centres closer than one radius)";
+        fail(nl_.tag_i[k], s.str());
+      }
+    }
+    std::ostringstream s;
+    s << "is pressed into a wall by delta/R = " << ratio << ", beyond the contact model's range";
+    fail(-1, s.str());
+  }
+  if (ratio > kHertzValidity && !warned_overlap_) {
+    warned_overlap_ = true;
+    std::ostringstream s;
+    s << "step " << step_ << " (t = " << time_ << " s): max overlap delta/R = " << ratio
+      << " exceeds 0.1, where Hertz contact is outside its validity; results there are qualitative";
+    if (on_warning) on_warning(s.str());
+  }
+}
+
+}  // namespace silo::sim

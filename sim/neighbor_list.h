@@ -1,0 +1,59 @@
+// Verlet neighbour list with a skin, built from a 2D cell grid in (x, y) (the silo is one
+// particle deep, so z needs no cells), with the tangential contact histories riding on it.
+//
+// Design (determinism): every pair appears once, owned by its lower tag, and its history is
+// stored from the owner's side. Pair forces are computed independently per pair into per-pair
+// slots; each particle then sums its pair forces in the order of its partners' tags (the
+// "gather" index). So no force depends on memory order or thread count, and re-sorting the
+// particles or changing the number of threads leaves every bit of the result unchanged.
+// Histories survive rebuilds and re-sorting because they are looked up by the pair's tags.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "sim/particles.h"
+
+namespace silo::sim {
+
+struct CellGrid {
+  double x_min = 0, y_min = 0;   // lower corner, m
+  double cell = 1;               // cell edge, m (>= cutoff)
+  int nx = 1, ny = 1;
+  void setup(double x_lo, double x_hi, double y_lo, double y_hi, double cutoff);
+  int cell_of(double x, double y) const;
+};
+
+class NeighborList {
+ public:
+  // Pairs, structure of arrays: i is the lower tag.
+  std::vector<std::int32_t> pi, pj;
+  std::vector<std::int32_t> tag_i, tag_j;         // the pair's tags (histories are keyed by them)
+  std::vector<double> hx, hy, hz;                 // tangential history of the pair, m, from i's side
+  // Per-pair results of the last force evaluation (zero when not touching).
+  std::vector<double> pfx, pfy, pfz;              // force on i, N
+  std::vector<double> pcx, pcy, pcz;              // n x F_t, N
+  std::vector<double> phalf_delta;                // delta/2, m (torque arm is R - delta/2)
+  // Gather index: for particle k, entries gather_start[k] .. gather_start[k+1]; each entry is
+  // pair*2 + side (side 1 when k is the pair's j), sorted by partner tag.
+  std::vector<std::int32_t> gather_start, gather_entry;
+  // Positions at the last build, for the skin criterion.
+  std::vector<double> x0, y0, z0;
+  std::int64_t builds = 0;
+  int parallel_threshold = 2048;                  // fewer particles: build on one thread
+
+  // Rebuild from the current positions within `cutoff`. Histories of pairs that exist in the
+  // old list (by tag) are carried over; `max_tag` bounds the tags.
+  void build(const Particles& p, const CellGrid& grid, double cutoff, std::int32_t max_tag);
+  std::size_t pair_count() const { return pi.size(); }
+
+ private:
+  std::vector<std::int32_t> cell_start_, cell_items_, cell_of_;
+  std::vector<std::int32_t> count_;
+  // Old histories keyed by owner tag (CSR), used during build.
+  std::vector<std::int32_t> old_start_, old_partner_;
+  std::vector<double> old_h_;
+  std::vector<std::int32_t> tmp_;
+  void stash_histories(std::int32_t max_tag);
+};
+
+}  // namespace silo::sim

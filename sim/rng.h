@@ -1,0 +1,20 @@
+// A small deterministic generator (splitmix64) whose whole state is one 64-bit word, so a
+// checkpoint can store it.
+#pragma once
+#include <cstdint>
+
+namespace silo::sim {
+
+struct SplitMix64 {
+  std::uint64_t state;
+  std::uint64_t next() {
+    std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  }
+  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  // [0, 1)
+  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+};
+
+}  // namespace silo::sim

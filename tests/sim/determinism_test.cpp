@@ -1,0 +1,59 @@
+// Determinism contract: the same scene gives the same state hash with 1 and 2 threads, and with
+// or without spatial re-sorting (a particle's identity is its tag, not its index).
+#include <gtest/gtest.h>
+
+#include "sim/checkpoint_io.h"
+#include "sim_test_helpers.h"
+
+namespace silo::sim {
+namespace {
+
+std::uint64_t run_small_silo(int threads, int sort_every) {
+  SimConfig c = testing::small_silo_config();
+  c.threads = threads;
+  c.sort_every_rebuilds = sort_every;
+  c.count = 300;
+  c.settle_max_time_s = 0.15;
+  Engine e(c);
+  e.set_parallel_threshold(1);  // threads on even for this small scene
+  settle(e);
+  open_and_reset(e);
+  e.step(5000);  // 0.5 s of flow: rebuilds, re-sorts and particles leaving
+  EXPECT_GT(e.neighbours().builds, 5);
+  EXPECT_GT(e.exits().size(), 0u);
+  return e.state_hash();
+}
+
+TEST(Determinism, SameHashWithOneAndTwoThreads) {
+  EXPECT_EQ(run_small_silo(1, 20), run_small_silo(2, 20));
+}
+
+TEST(Determinism, ReSortingLeavesTheResultUnchanged) {
+  const std::uint64_t sorted_often = run_small_silo(2, 1);
+  EXPECT_EQ(sorted_often, run_small_silo(2, 0));
+  EXPECT_EQ(sorted_often, run_small_silo(2, 7));
+}
+
+// A run of 2n steps and a run of n steps that is checkpointed, restored and run n more agree.
+TEST(Determinism, CheckpointResumeGivesTheSameState) {
+  SimConfig c = testing::small_silo_config();
+  c.count = 300;
+  c.settle_max_time_s = 0.15;
+  Engine a(c);
+  settle(a);
+  open_and_reset(a);
+  a.step(1500);
+  const Checkpoint cp = a.checkpoint();
+  const std::string path = ::testing::TempDir() + "/silo_resume.bin";
+  write_checkpoint_binary(path, cp);
+  a.step(1500);
+  Checkpoint back;
+  ASSERT_TRUE(read_checkpoint_binary(path, back));
+  Engine b(c, back);
+  b.step(1500);
+  EXPECT_EQ(a.state_hash(), b.state_hash());
+  EXPECT_EQ(a.exits().size(), b.exits().size());
+}
+
+}  // namespace
+}  // namespace silo::sim
