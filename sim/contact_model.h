@@ -2,7 +2,8 @@
 //   hertz/material E damp nu damping coeff_restitution tangential mindlin NULL 1.0 mu),
 // every formula in one place. Particle-particle and particle-wall contacts both call
 // `hertz_mindlin`; a wall is a body of the same material with infinite radius and mass
-// (R* = R_i, m* = m_i), so only the effective radius, mass and torque arm differ.
+// (R* = R_i, m* = m_i), so only the effective radius, mass and torque arm differ: they enter
+// through ContactConstants (R* = R/2, m* = m/2 for two equal spheres; R* = R, m* = m at a wall).
 #pragma once
 #include <cmath>
 
@@ -39,12 +40,32 @@ inline ContactMaterial make_material(double E, double nu, double restitution, do
   return m;
 }
 
+// The constants of one kind of contact (particle-particle, or particle-wall), with the scene's
+// effective radius R* and mass m* folded in. With s = sqrt(delta) and a = sqrt(R* delta):
+//   k_n a         = (4/3) E* sqrt(R*) s                 = kn_sqrt_reff * s
+//   eta_n         = eta0 sqrt(m* k_n a)                 = eta_coeff * sqrt(s)
+//   k_t = 8 G* a  = 8 G* sqrt(R*) s                     = kt_sqrt_reff * s
+// The scenes are monodisperse, so each kind has one set, computed once per scene.
+struct ContactConstants {
+  double kn_sqrt_reff = 0;   // (4/3) E* sqrt(R*)
+  double eta_coeff = 0;      // eta0 sqrt(m* (4/3) E* sqrt(R*))
+  double kt_sqrt_reff = 0;   // 8 G* sqrt(R*)
+  double friction = 0;       // mu
+};
+
+inline ContactConstants make_contact_constants(const ContactMaterial& m, double reff, double meff) {
+  ContactConstants c;
+  c.kn_sqrt_reff = m.kn_coeff * std::sqrt(reff);
+  c.eta_coeff = m.eta0 * std::sqrt(meff * c.kn_sqrt_reff);
+  c.kt_sqrt_reff = m.kt_coeff * std::sqrt(reff);
+  c.friction = m.friction;
+  return c;
+}
+
 // Geometry and kinematics of one contact, as seen from body i.
 struct ContactInput {
   double nx, ny, nz;        // unit normal from j (or the wall) to i
   double delta;             // overlap, > 0
-  double reff;              // R* (R_i R_j/(R_i+R_j), or R_i for a wall)
-  double meff;              // m* (m_i m_j/(m_i+m_j), or m_i for a wall)
   double vrx, vry, vrz;     // v_i - v_j (or v_i - v_wall)
   double wrx, wry, wrz;     // R_i w_i + R_j w_j (or R_i w_i for a wall)
 };
@@ -58,13 +79,14 @@ struct ContactOutput {
 };
 
 // One Hertz-Mindlin contact step. `h` is the tangential history xi (3 components), updated in place.
-inline ContactOutput hertz_mindlin(const ContactMaterial& mat, const ContactInput& c, double dt, double* h) {
+[[gnu::always_inline]] inline ContactOutput hertz_mindlin(const ContactConstants& k, const ContactInput& c, double dt,
+                                                          double* h) {
   // a = sqrt(R* delta);  normal elastic F_ne = k_n a delta with k_n = (4/3) E*
-  const double a = std::sqrt(c.reff * c.delta);
-  const double kna = mat.kn_coeff * a;
+  const double s = std::sqrt(c.delta);
+  const double kna = k.kn_sqrt_reff * s;
   const double fne = kna * c.delta;
   // eta_n = eta0 sqrt(m* k_n a);  F_n = F_ne - eta_n v_n
-  const double eta_n = mat.eta0 * std::sqrt(c.meff * kna);
+  const double eta_n = k.eta_coeff * std::sqrt(s);
   const double vn = c.vrx * c.nx + c.vry * c.ny + c.vrz * c.nz;
   const double fn = fne - eta_n * vn;
 
@@ -92,23 +114,24 @@ inline ContactOutput hertz_mindlin(const ContactMaterial& mat, const ContactInpu
   hy += vty * dt;
   hz += vtz * dt;
   // 3. F_t = -k_t xi - eta_t v_t,  k_t = 8 G* a,  eta_t = 1.0 * eta_n
-  const double kt = mat.kt_coeff * a;
+  const double kt = k.kt_sqrt_reff * s;
   const double eta_t = eta_n;
   double ftx = -kt * hx - eta_t * vtx;
   double fty = -kt * hy - eta_t * vty;
   double ftz = -kt * hz - eta_t * vtz;
   // 4. Coulomb: if |F_t| > mu |F_n|: xi = -(F_scrit F_t/|F_t| + eta_t v_t)/k_t, F_t scaled to F_scrit
-  const double fscrit = mat.friction * std::fabs(fn);
+  const double fscrit = k.friction * std::fabs(fn);
   const double ft2 = ftx * ftx + fty * fty + ftz * ftz;
   if (ft2 > fscrit * fscrit) {
     const double ft = std::sqrt(ft2);
-    const double s = fscrit / ft;
-    ftx *= s;
-    fty *= s;
-    ftz *= s;
-    hx = -(ftx + eta_t * vtx) / kt;
-    hy = -(fty + eta_t * vty) / kt;
-    hz = -(ftz + eta_t * vtz) / kt;
+    const double sc = fscrit / ft;
+    ftx *= sc;
+    fty *= sc;
+    ftz *= sc;
+    const double inv_kt = 1.0 / kt;
+    hx = -(ftx + eta_t * vtx) * inv_kt;
+    hy = -(fty + eta_t * vty) * inv_kt;
+    hz = -(ftz + eta_t * vtz) * inv_kt;
   }
   h[0] = hx;
   h[1] = hy;

@@ -58,6 +58,11 @@ Engine::Engine(const SimConfig& cfg, const Checkpoint& cp) : cfg_(cfg) {
     max_tag_ = std::max(max_tag_, cp.tag[k] + 1);
   }
   p_.wall_history = cp.wall_history;
+  for (std::size_t k = 0; k < n; ++k)
+    for (int slot = 0; slot < kWallSlots; ++slot) {
+      const double* h = &p_.wall_history[(k * kWallSlots + slot) * 3];
+      if (h[0] != 0.0 || h[1] != 0.0 || h[2] != 0.0) p_.wall_touch[k] |= static_cast<std::uint8_t>(1u << slot);
+    }
   for (std::size_t e = 0; e < cp.exit_tag.size(); ++e) {
     exits_.push_back({cp.exit_tag[e], cp.exit_time_s[e]});
     max_tag_ = std::max(max_tag_, cp.exit_tag[e] + 1);
@@ -87,11 +92,14 @@ Engine::Engine(const SimConfig& cfg, const Checkpoint& cp) : cfg_(cfg) {
 // force evaluation does).
 void Engine::refresh_forces() {
   const std::vector<double> hx = nl_.hx, hy = nl_.hy, hz = nl_.hz, wh = p_.wall_history;
+  const std::vector<std::uint8_t> touching = nl_.touching, wall_touch = p_.wall_touch;
   compute_forces();
   nl_.hx = hx;
   nl_.hy = hy;
   nl_.hz = hz;
+  nl_.touching = touching;
   p_.wall_history = wh;
+  p_.wall_touch = wall_touch;
 }
 
 void Engine::setup_geometry() {
@@ -104,7 +112,7 @@ void Engine::setup_geometry() {
   geom_.plug_closed = true;
   geom_.has_depth_walls = cfg_.dimension == Dimension::Quasi2D;
   geom_.exit_y = -cfg_.diameter_m;
-  mat_ = make_material(cfg_.youngs_modulus_pa, cfg_.poisson_ratio, cfg_.restitution, cfg_.friction);
+  set_youngs_modulus(cfg_.youngs_modulus_pa);
   gravity_ = cfg_.gravity_m_per_s2();
   sort_every_ = cfg_.sort_every_rebuilds;
   cutoff_ = cfg_.diameter_m + cfg_.skin_m;
@@ -119,6 +127,9 @@ void Engine::set_gravity_g(double g) {
 void Engine::set_youngs_modulus(double E) {
   cfg_.youngs_modulus_pa = E;
   mat_ = make_material(cfg_.youngs_modulus_pa, cfg_.poisson_ratio, cfg_.restitution, cfg_.friction);
+  const double R = cfg_.radius_m(), m = cfg_.density_kg_per_m3 * 4.0 / 3.0 * M_PI * R * R * R;
+  pair_k_ = make_contact_constants(mat_, 0.5 * R, 0.5 * m);  // two equal spheres: R* = R/2, m* = m/2
+  wall_k_ = make_contact_constants(mat_, R, m);              // a wall: R* = R, m* = m
 }
 
 void Engine::open_outlet() { geom_.plug_closed = false; }
@@ -269,53 +280,56 @@ void Engine::rebuild() {
 
 // ---------------------------------------------------------------------------------------------
 // Pair forces, one per listed pair into its slot (contact_model.h has the equations).
+// The scenes are monodisperse: R* = R/2 and m* = m/2 for every pair (pair_k_).
 void Engine::pair_forces() {
   NeighborList& L = nl_;
   const Particles& p = p_;
-  const ContactMaterial mat = mat_;
-  const double dt = cfg_.dt_s;
+  const ContactConstants k = pair_k_;
+  const double dt = cfg_.dt_s, R = cfg_.radius_m();
+  const double rsum = 2.0 * R, rsum2 = rsum * rsum;
   const std::int64_t np = static_cast<std::int64_t>(L.pair_count());
   const int n = static_cast<int>(p_.size());
 #pragma omp parallel for schedule(static) if (n >= parallel_threshold_)
-  for (std::int64_t k = 0; k < np; ++k) {
-    const int i = L.pi[k], j = L.pj[k];
+  for (std::int64_t q = 0; q < np; ++q) {
+    const int i = L.pi[q], j = L.pj[q];
     const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
     const double r2 = dx * dx + dy * dy + dz * dz;
-    const double rsum = p.radius[i] + p.radius[j];
-    if (r2 >= rsum * rsum) {
-      // Not touching: no force, and the history is dropped.
-      L.hx[k] = L.hy[k] = L.hz[k] = 0.0;
-      L.pfx[k] = L.pfy[k] = L.pfz[k] = 0.0;
-      L.pcx[k] = L.pcy[k] = L.pcz[k] = 0.0;
-      L.phalf_delta[k] = 0.0;
+    if (r2 >= rsum2) {
+      // Not touching: no force, and the history is dropped (slots written only on separation).
+      if (L.touching[q]) {
+        L.touching[q] = 0;
+        L.hx[q] = L.hy[q] = L.hz[q] = 0.0;
+        L.pfx[q] = L.pfy[q] = L.pfz[q] = 0.0;
+        L.pcx[q] = L.pcy[q] = L.pcz[q] = 0.0;
+        L.phalf_delta[q] = 0.0;
+      }
       continue;
     }
+    L.touching[q] = 1;
     const double r = std::sqrt(r2), inv_r = 1.0 / r;
     ContactInput c;
     c.nx = dx * inv_r;
     c.ny = dy * inv_r;
     c.nz = dz * inv_r;
     c.delta = rsum - r;
-    c.reff = p.radius[i] * p.radius[j] / rsum;
-    c.meff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
     c.vrx = p.vx[i] - p.vx[j];
     c.vry = p.vy[i] - p.vy[j];
     c.vrz = p.vz[i] - p.vz[j];
-    c.wrx = p.radius[i] * p.wx[i] + p.radius[j] * p.wx[j];
-    c.wry = p.radius[i] * p.wy[i] + p.radius[j] * p.wy[j];
-    c.wrz = p.radius[i] * p.wz[i] + p.radius[j] * p.wz[j];
-    double h[3] = {L.hx[k], L.hy[k], L.hz[k]};
-    const ContactOutput o = hertz_mindlin(mat, c, dt, h);
-    L.hx[k] = h[0];
-    L.hy[k] = h[1];
-    L.hz[k] = h[2];
-    L.pfx[k] = o.fx;
-    L.pfy[k] = o.fy;
-    L.pfz[k] = o.fz;
-    L.pcx[k] = o.cx;
-    L.pcy[k] = o.cy;
-    L.pcz[k] = o.cz;
-    L.phalf_delta[k] = 0.5 * c.delta;
+    c.wrx = R * (p.wx[i] + p.wx[j]);
+    c.wry = R * (p.wy[i] + p.wy[j]);
+    c.wrz = R * (p.wz[i] + p.wz[j]);
+    double h[3] = {L.hx[q], L.hy[q], L.hz[q]};
+    const ContactOutput o = hertz_mindlin(k, c, dt, h);
+    L.hx[q] = h[0];
+    L.hy[q] = h[1];
+    L.hz[q] = h[2];
+    L.pfx[q] = o.fx;
+    L.pfy[q] = o.fy;
+    L.pfz[q] = o.fz;
+    L.pcx[q] = o.cx;
+    L.pcy[q] = o.cy;
+    L.pcz[q] = o.cz;
+    L.phalf_delta[q] = 0.5 * c.delta;
   }
 }
 
@@ -347,47 +361,66 @@ void Engine::gather_pair_forces() {
   }
 }
 
-// Walls: the same contact with R* = R_i, m* = m_i, v_r = v_i, w_r = R_i w_i, torque arm R_i;
-// each wall keeps its own history slot. Then the temporary settling drag F -= c m v, T -= c I w.
+// Walls: the same contact with R* = R_i, m* = m_i (wall_k_), v_r = v_i, w_r = R_i w_i, torque
+// arm R_i; each wall keeps its own history slot, and a bit in wall_touch says which slots hold one,
+// so a particle clear of every wall costs a few comparisons. Then the temporary settling drag
+// F -= c m v, T -= c I w.
 void Engine::wall_forces() {
   Particles& p = p_;
   const SiloGeometry g = geom_;
-  const ContactMaterial mat = mat_;
-  const double dt = cfg_.dt_s, drag = settle_damping_;
+  const ContactConstants k = wall_k_;
+  const double dt = cfg_.dt_s, drag = settle_damping_, R = cfg_.radius_m();
+  const double m = p_.mass.empty() ? 0.0 : p_.mass[0], I = 0.4 * m * R * R;
   const int n = static_cast<int>(p_.size());
 #pragma omp parallel for schedule(static) if (n >= parallel_threshold_)
   for (int i = 0; i < n; ++i) {
-    const double R = p.radius[i];
+    const double x = p.x[i], y = p.y[i], z = p.z[i];
+    const double d_xlo = R - x, d_xhi = R - (g.width - x);
+    const double d_zlo = g.has_depth_walls ? R - z : -1.0, d_zhi = g.has_depth_walls ? R - (g.depth - z) : -1.0;
+    const bool near_bottom = y < R;
+    std::uint8_t mask = p.wall_touch[i];
+    if (mask == 0 && d_xlo <= 0 && d_xhi <= 0 && d_zlo <= 0 && d_zhi <= 0 && !near_bottom) {
+      if (drag > 0.0) {
+        p.fx[i] -= drag * m * p.vx[i]; p.fy[i] -= drag * m * p.vy[i]; p.fz[i] -= drag * m * p.vz[i];
+        p.tx[i] -= drag * I * p.wx[i]; p.ty[i] -= drag * I * p.wy[i]; p.tz[i] -= drag * I * p.wz[i];
+      }
+      continue;
+    }
     double* hist = &p.wall_history[static_cast<std::size_t>(i) * kWallSlots * 3];
-    auto contact = [&](int slot, double delta, double nx, double ny, double nz) {
+    double fx = 0, fy = 0, fz = 0, tx = 0, ty = 0, tz = 0;
+    auto contact = [&](int slot, double delta, double nx, double ny, double nz) [[gnu::always_inline]] {
       double* h = hist + 3 * slot;
+      const std::uint8_t bit = static_cast<std::uint8_t>(1u << slot);
       if (delta <= 0.0) {
-        if (h[0] != 0.0 || h[1] != 0.0 || h[2] != 0.0) h[0] = h[1] = h[2] = 0.0;  // write only when needed
+        if (mask & bit) {
+          h[0] = h[1] = h[2] = 0.0;
+          mask &= static_cast<std::uint8_t>(~bit);
+        }
         return;
       }
-      ContactInput c{nx, ny, nz, delta, R, p.mass[i], p.vx[i], p.vy[i], p.vz[i],
-                     R * p.wx[i], R * p.wy[i], R * p.wz[i]};
-      const ContactOutput o = hertz_mindlin(mat, c, dt, h);
-      p.fx[i] += o.fx; p.fy[i] += o.fy; p.fz[i] += o.fz;
-      p.tx[i] -= R * o.cx; p.ty[i] -= R * o.cy; p.tz[i] -= R * o.cz;
+      mask |= bit;
+      const ContactInput c{nx, ny, nz, delta, p.vx[i], p.vy[i], p.vz[i], R * p.wx[i], R * p.wy[i], R * p.wz[i]};
+      const ContactOutput o = hertz_mindlin(k, c, dt, h);
+      fx += o.fx; fy += o.fy; fz += o.fz;
+      tx -= R * o.cx; ty -= R * o.cy; tz -= R * o.cz;
     };
-    contact(kWallXLo, R - p.x[i], 1.0, 0.0, 0.0);
-    contact(kWallXHi, R - (g.width - p.x[i]), -1.0, 0.0, 0.0);
-    if (g.has_depth_walls) {
-      contact(kWallZLo, R - p.z[i], 0.0, 0.0, 1.0);
-      contact(kWallZHi, R - (g.depth - p.z[i]), 0.0, 0.0, -1.0);
-    }
-    if (p.y[i] < R + R) {
-      const BottomContact b = closest_bottom(g, p.x[i], p.y[i]);
+    contact(kWallXLo, d_xlo, 1.0, 0.0, 0.0);
+    contact(kWallXHi, d_xhi, -1.0, 0.0, 0.0);
+    contact(kWallZLo, d_zlo, 0.0, 0.0, 1.0);
+    contact(kWallZHi, d_zhi, 0.0, 0.0, -1.0);
+    if (near_bottom) {
+      const BottomContact b = closest_bottom(g, x, y);
       contact(kWallBottom, R - b.distance, b.nx, b.ny, 0.0);
     } else {
       contact(kWallBottom, -1.0, 0.0, 1.0, 0.0);
     }
+    p.wall_touch[i] = mask;
     if (drag > 0.0) {
-      const double m = p.mass[i], I = 0.4 * m * R * R;
-      p.fx[i] -= drag * m * p.vx[i]; p.fy[i] -= drag * m * p.vy[i]; p.fz[i] -= drag * m * p.vz[i];
-      p.tx[i] -= drag * I * p.wx[i]; p.ty[i] -= drag * I * p.wy[i]; p.tz[i] -= drag * I * p.wz[i];
+      fx -= drag * m * p.vx[i]; fy -= drag * m * p.vy[i]; fz -= drag * m * p.vz[i];
+      tx -= drag * I * p.wx[i]; ty -= drag * I * p.wy[i]; tz -= drag * I * p.wz[i];
     }
+    p.fx[i] += fx; p.fy[i] += fy; p.fz[i] += fz;
+    p.tx[i] += tx; p.ty[i] += ty; p.tz[i] += tz;
   }
 }
 

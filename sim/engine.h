@@ -6,7 +6,8 @@
 //   4. walls:      side, front/back, bottom with outlet corners, plug; gravity
 //   5. half kick  v += dt/2 F/m,  w += dt/2 T/I
 // Each phase is timed into `PhaseTimes`. The protocol (settle with the plug in, open, drain) is
-// driven from outside through settle_step()/open_outlet()/step(); see protocol.h.
+// driven from outside through settle()/open_outlet()/step(); see protocol.h.
+// The scenes are monodisperse (one radius, one mass), which the contact constants use.
 #pragma once
 #include <cstdint>
 #include <functional>
@@ -92,6 +93,7 @@ class Engine {
   SimConfig cfg_;
   SiloGeometry geom_;
   ContactMaterial mat_;
+  ContactConstants pair_k_, wall_k_;   // contact constants of two equal spheres, and of a sphere at a wall
   Particles p_;
   NeighborList nl_;
   CellGrid grid_;

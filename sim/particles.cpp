@@ -16,6 +16,9 @@ void Particles::gather(const std::vector<std::int32_t>& order) {
   for (std::size_t k = 0; k < n; ++k)
     for (int s = 0; s < kWallSlots * 3; ++s) wh[k * kWallSlots * 3 + s] = wall_history[order[k] * kWallSlots * 3 + s];
   wall_history.swap(wh);
+  std::vector<std::uint8_t> wt(n);
+  for (std::size_t k = 0; k < n; ++k) wt[k] = wall_touch[order[k]];
+  wall_touch.swap(wt);
 }
 
 }  // namespace silo::sim

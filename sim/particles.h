@@ -21,6 +21,7 @@ struct Particles {
   std::vector<double> radius;            // m
   std::vector<double> mass;              // kg
   std::vector<double> wall_history;      // [i][slot][xyz] tangential displacement per wall, m
+  std::vector<std::uint8_t> wall_touch;  // bit per wall slot: that slot holds a history (is touching)
 
   std::size_t size() const { return tag.size(); }
 
@@ -35,6 +36,7 @@ struct Particles {
     tag.resize(n);
     for_each_scalar_array([n](std::vector<double>& a) { a.resize(n, 0.0); });
     wall_history.resize(n * kWallSlots * 3, 0.0);
+    wall_touch.resize(n, 0);
   }
 
   // Reorder so that new index k holds old index order[k]. order may be shorter than size()

@@ -33,9 +33,9 @@ TEST(ContactModel, HertzForceAndDampingMatchClosedForm) {
   const ContactMaterial mat = make_material(E, kNu, 0.66, 0.5);
   const double reff = 0.25, meff = M_PI / 12.0, vn = -0.3;  // approaching
   for (double delta : {1e-4, 1e-3, 1e-2, 5e-2}) {
-    ContactInput c{0, 1, 0, delta, reff, meff, 0, vn, 0, 0, 0, 0};
+    ContactInput c{0, 1, 0, delta, 0, vn, 0, 0, 0, 0};
     double h[3] = {0, 0, 0};
-    const ContactOutput o = hertz_mindlin(mat, c, 1e-4, h);
+    const ContactOutput o = hertz_mindlin(make_contact_constants(mat, reff, meff), c, 1e-4, h);
     const double kn = 98.0 / 135.0 * E;
     const double a = std::sqrt(reff * delta);
     const double expected = kn * a * delta - 0.293195 * std::sqrt(meff * kn * a) * vn;
@@ -55,17 +55,17 @@ TEST(ContactModel, MindlinSpringAndCoulombLimit) {
   const double kna = 98.0 / 135.0 * E * a, eta = damping_prefactor(0.66) * std::sqrt(meff * kna);
   // Small tangential velocity along x: elastic regime.
   {
-    ContactInput c{0, 1, 0, delta, reff, meff, 1e-3, 0, 0, 0, 0, 0};
+    ContactInput c{0, 1, 0, delta, 1e-3, 0, 0, 0, 0, 0};
     double h[3] = {0, 0, 0};
-    const ContactOutput o = hertz_mindlin(mat, c, dt, h);
+    const ContactOutput o = hertz_mindlin(make_contact_constants(mat, reff, meff), c, dt, h);
     EXPECT_NEAR(h[0], 1e-3 * dt, 1e-15);
     EXPECT_NEAR(o.fx, -kt * 1e-3 * dt - eta * 1e-3, 1e-9);
   }
   // Large history: saturated.
   {
-    ContactInput c{0, 1, 0, delta, reff, meff, 0.5, 0, 0, 0, 0, 0};
+    ContactInput c{0, 1, 0, delta, 0.5, 0, 0, 0, 0, 0};
     double h[3] = {0.1, 0, 0};
-    const ContactOutput o = hertz_mindlin(mat, c, dt, h);
+    const ContactOutput o = hertz_mindlin(make_contact_constants(mat, reff, meff), c, dt, h);
     const double fn = kna * delta;
     EXPECT_NEAR(std::hypot(o.fx, o.fz), mu * fn, 1e-9 * fn);
     EXPECT_LT(o.fx, 0.0);  // opposes the sliding
@@ -77,9 +77,9 @@ TEST(ContactModel, MindlinSpringAndCoulombLimit) {
 TEST(ContactModel, HistoryRotatedIntoTangentPlaneKeepsLength) {
   const ContactMaterial mat = make_material(1e5, kNu, 0.66, 10.0);
   const double n = 1.0 / std::sqrt(2.0);
-  ContactInput c{n, n, 0, 1e-3, 0.25, 0.26, 0, 0, 0, 0, 0, 0};
+  ContactInput c{n, n, 0, 1e-3, 0, 0, 0, 0, 0, 0};
   double h[3] = {1e-4, 0, 0};  // has a normal component: xi . n = 0.7071e-4
-  hertz_mindlin(mat, c, 1e-4, h);
+  hertz_mindlin(make_contact_constants(mat, 0.25, 0.26), c, 1e-4, h);
   EXPECT_NEAR(h[0] * n + h[1] * n, 0.0, 1e-18);
   EXPECT_NEAR(std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]), 1e-4, 1e-15);
 }
