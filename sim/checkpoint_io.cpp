@@ -1,6 +1,8 @@
 #include "sim/checkpoint_io.h"
 
 #include <cstdio>
+#include <filesystem>
+#include <unistd.h>
 #include <fstream>
 #include <stdexcept>
 
@@ -20,9 +22,9 @@ void put_vec(std::ofstream& f, const std::vector<T>& v) {
 template <class T>
 bool get(std::ifstream& f, T& v) { return static_cast<bool>(f.read(reinterpret_cast<char*>(&v), sizeof v)); }
 template <class T>
-bool get_vec(std::ifstream& f, std::vector<T>& v) {
+bool get_vec(std::ifstream& f, std::vector<T>& v, std::uint64_t file_size) {
   std::uint64_t n = 0;
-  if (!get(f, n) || n > (1ULL << 34)) return false;
+  if (!get(f, n) || n > file_size / sizeof(T)) return false;  // a corrupt length cannot exceed the file
   v.resize(n);
   return static_cast<bool>(f.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T))));
 }
@@ -37,7 +39,8 @@ void each_vector(Checkpoint& c, F&& f) {
 }  // namespace
 
 void write_checkpoint_binary(const std::string& path, const Checkpoint& cp) {
-  const std::string tmp = path + ".tmp";
+  // A name of this process's own: runs sharing the cache may write the same packing at once.
+  const std::string tmp = path + ".tmp" + std::to_string(getpid());
   {
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
     if (!f) throw std::runtime_error("cannot write " + tmp);
@@ -57,13 +60,16 @@ void write_checkpoint_binary(const std::string& path, const Checkpoint& cp) {
 bool read_checkpoint_binary(const std::string& path, Checkpoint& cp) {
   std::ifstream f(path, std::ios::binary);
   if (!f) return false;
+  std::error_code ec;
+  const std::uint64_t file_size = std::filesystem::file_size(path, ec);
+  if (ec) return false;
   std::uint64_t magic = 0;
   std::uint8_t open = 0;
   if (!get(f, magic) || magic != kMagic) return false;
   if (!get(f, cp.step) || !get(f, cp.time_s) || !get(f, open) || !get(f, cp.phase) || !get(f, cp.rng_state)) return false;
   cp.outlet_open = open != 0;
   bool ok = true;
-  each_vector(cp, [&](auto& v) { ok = ok && get_vec(f, v); });
+  each_vector(cp, [&](auto& v) { ok = ok && get_vec(f, v, file_size); });
   return ok && cp.x.size() == cp.tag.size();
 }
 

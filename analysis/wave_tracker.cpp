@@ -1,0 +1,195 @@
+#include "analysis/wave_tracker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "analysis/front_statistics.h"
+#include "analysis/peak.h"
+#include "analysis/ridges.h"
+
+namespace silo::analysis {
+
+namespace {
+constexpr std::size_t kMaxIntervals = 4096;
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s.precision(4);
+  s << v;
+  return s.str();
+}
+
+// u bins/sample → m/s.
+Measured to_speed(const Measured& u, double bin_m, double dt_s) {
+  if (!u.resolved) return u;
+  return Measured::of(u.value * bin_m / dt_s, u.error * bin_m / dt_s);
+}
+}  // namespace
+
+WaveTracker::WaveTracker(std::vector<double> heights_m, TrackerConfig config)
+    : cfg_(config),
+      heights_m_(std::move(heights_m)),
+      bin_m_(heights_m_.size() >= 2 ? (heights_m_.back() - heights_m_.front()) / (heights_m_.size() - 1) : 1.0),
+      anomaly_(heights_m_.size(), cfg_.mean_time_constant_samples, cfg_.scale_floor_fraction),
+      linker_(cfg_, bin_m_) {
+  if (heights_m_.size() < 8 || !(bin_m_ > 0)) throw std::invalid_argument("WaveTracker: need at least 8 increasing height bins");
+  const std::size_t nb = heights_m_.size();
+  stack_ = std::make_unique<SlantStack>(nb, cfg_.stack_bins, cfg_.min_bins_per_sample, cfg_.max_bins_per_sample,
+                                        cfg_.speed_grid_ratio);
+  lag_ = std::make_unique<LagCorrelation>(nb, cfg_.height_groups, cfg_.max_lag_samples);
+  spectrum_ = std::make_unique<WelchSpectrum>(nb, cfg_.fft_size);
+  const std::size_t history =
+      std::max({stack_->history_needed(), lag_->history_needed(), spectrum_->history_needed()}) + 1;
+  ring_ = std::make_unique<ColumnRing>(history, nb);
+}
+
+void WaveTracker::add_column(const Column& column) { add_column(column.time_s, column.vy_m_per_s); }
+
+void WaveTracker::add_column(double time_s, std::span<const double> vy) {
+  if (vy.size() != heights_m_.size()) throw std::invalid_argument("WaveTracker::add_column: wrong column size");
+  if (columns_ > 0 && intervals_.size() < kMaxIntervals) intervals_.push_back(time_s - last_time_);
+  last_time_ = time_s;
+  ++columns_;
+  vy_.assign(vy.begin(), vy.end());
+  anomaly_.update(vy_, a_, z_);
+  if (columns_ <= cfg_.warmup_samples) std::fill(z_.begin(), z_.end(), 0.0);
+  // Fronts: ridges of both polarities, linked into tracks.
+  const RidgeParams rp{cfg_.threshold, cfg_.prominence_bins, cfg_.suppression_bins, cfg_.smooth_bins};
+  const double h0 = heights_m_.front();
+  std::vector<Ridge> pos, neg;
+  if (columns_ > cfg_.warmup_samples) {
+    pos = detect_ridges(z_, a_, +1, h0, bin_m_, rp);
+    neg = detect_ridges(z_, a_, -1, h0, bin_m_, rp);
+  }
+  detections_ += static_cast<std::int64_t>(pos.size() + neg.size());
+  linker_.add(time_s, pos, neg);
+  // Global estimators read the normalised column, clipped at ±8 so that single outliers cannot dominate.
+  std::vector<double> zc(z_);
+  for (double& v : zc) v = std::clamp(v, -8.0, 8.0);
+  ring_->push(zc);
+  stack_->add(*ring_);
+  lag_->add(*ring_);
+  spectrum_->add(*ring_);
+}
+
+std::vector<LiveFront> WaveTracker::live_fronts() const { return linker_.live_fronts(); }
+
+double WaveTracker::sample_interval() const { return intervals_.empty() ? kNaN : median_of(intervals_); }
+
+WaveReport WaveTracker::report() const {
+  WaveReport r;
+  r.n_columns = columns_;
+  r.sample_interval_s = sample_interval();
+  r.bin_height_m = bin_m_;
+  const double dt = r.sample_interval_s;
+  r.max_trackable_speed_m_per_s = cfg_.max_bins_per_sample * bin_m_ / dt;
+  r.n_detections = detections_;
+  r.n_orphan_strong_detections = linker_.orphan_strong();
+  r.fronts = linker_.fronts();
+
+  // Dominant polarity: more fronts; ties go to more detections on them.
+  int npos = 0, nneg = 0, ppos = 0, pneg = 0;
+  for (const Front& f : r.fronts) (f.polarity > 0 ? npos : nneg) += 1, (f.polarity > 0 ? ppos : pneg) += f.n_points;
+  r.n_fronts_positive = npos;
+  r.n_fronts_negative = nneg;
+  r.dominant_polarity = (npos == 0 && nneg == 0) ? 0 : (npos > nneg || (npos == nneg && ppos >= pneg)) ? +1 : -1;
+  std::vector<const Front*> dom;
+  for (const Front& f : r.fronts)
+    if (f.polarity == r.dominant_polarity) dom.push_back(&f);
+  r.n_fronts = static_cast<int>(dom.size());
+
+  // Why there is no speed, if there is none.
+  std::string no_front_reason;
+  if (!(dt > 0)) {
+    no_front_reason = "fewer than two columns";
+  } else if (dom.empty()) {
+    if (r.n_orphan_strong_detections >= 3) {
+      no_front_reason = "unresolved: " + std::to_string(r.n_orphan_strong_detections) +
+                        " strong ridges did not persist between samples; fronts faster than " +
+                        fmt(r.max_trackable_speed_m_per_s) + " m/s (" + fmt(cfg_.max_bins_per_sample) +
+                        " bins per sample at " + fmt(dt) + " s) cannot be followed: sampling too coarse";
+    } else {
+      no_front_reason = "no upward-travelling fronts found";
+    }
+  }
+  if (!no_front_reason.empty()) r.notes.push_back(no_front_reason);
+  if (std::isfinite(cfg_.expected_speed_m_per_s) && cfg_.expected_speed_m_per_s > r.max_trackable_speed_m_per_s)
+    r.notes.push_back("expected speed " + fmt(cfg_.expected_speed_m_per_s) + " m/s exceeds the trackable " +
+                      fmt(r.max_trackable_speed_m_per_s) + " m/s: sample more finely");
+
+  r.front_speed_m_per_s = dom.empty() ? Measured::unresolved(no_front_reason) : mean_front_speed(dom);
+
+  // Global speed (never without at least one confirmed front).
+  if (dom.empty()) {
+    r.slant_stack_speed_m_per_s = r.lag_speed_m_per_s = r.speed_m_per_s = Measured::unresolved(no_front_reason);
+  } else {
+    const double u_floor = cfg_.min_front_speed_m_per_s * dt / bin_m_;
+    r.slant_stack_speed_m_per_s = to_speed(stack_->estimate_bins_per_sample(u_floor), bin_m_, dt);
+    r.lag_speed_m_per_s = to_speed(lag_->estimate_bins_per_sample(u_floor), bin_m_, dt);
+    const Measured& a = r.slant_stack_speed_m_per_s;
+    const Measured& b = r.lag_speed_m_per_s;
+    if (a.resolved && b.resolved) {
+      // Inverse-variance mean: c = Σ c_i/σ_i² / Σ 1/σ_i²,  σ = (Σ 1/σ_i²)^(−1/2).
+      const double wa = 1.0 / (a.error * a.error), wb = 1.0 / (b.error * b.error);
+      r.speed_m_per_s = Measured::of((wa * a.value + wb * b.value) / (wa + wb), 1.0 / std::sqrt(wa + wb));
+      r.estimators_agree = std::abs(a.value - b.value) <= 2.0 * std::hypot(a.error, b.error);
+      if (!r.estimators_agree)
+        r.notes.push_back("speed estimators disagree: slant stack " + fmt(a.value) + " ± " + fmt(a.error) +
+                          " m/s, lag correlation " + fmt(b.value) + " ± " + fmt(b.error) + " m/s");
+    } else if (a.resolved || b.resolved) {
+      r.speed_m_per_s = a.resolved ? a : b;
+      r.notes.push_back(std::string("speed from one estimator only (") + (a.resolved ? b.reason : a.reason) + ")");
+    } else {
+      r.speed_m_per_s = r.front_speed_m_per_s;
+      r.notes.push_back("speed from the tracked fronts only: " + a.reason + "; " + b.reason);
+    }
+  }
+
+  // Frequency and wavelength from the dominant fronts.
+  r.reference_height_m = reference_height(dom, heights_m_);
+  if (dom.empty()) {
+    r.passage_frequency_hz = r.spectral_frequency_hz = Measured::unresolved(no_front_reason);
+  } else {
+    r.passage_frequency_hz = passage_frequency(dom, r.reference_height_m, dt, cfg_.min_fronts_for_frequency);
+    if (dom.size() < 2) {
+      r.spectral_frequency_hz = Measured::unresolved("spectral frequency: needs at least two fronts");
+    } else {
+      const Measured f = spectrum_->estimate_cycles_per_sample();
+      r.spectral_frequency_hz = f.resolved ? Measured::of(f.value / dt, f.error / dt) : f;
+    }
+  }
+  r.frequency_hz = r.passage_frequency_hz.resolved ? r.passage_frequency_hz : r.spectral_frequency_hz;
+  if (r.speed_m_per_s.resolved && r.frequency_hz.resolved) {
+    // λ = c / f,  σ_λ = λ sqrt((σ_c/c)² + (σ_f/f)²).
+    const double lam = r.speed_m_per_s.value / r.frequency_hz.value;
+    r.wavelength_m = Measured::of(lam, lam * std::hypot(r.speed_m_per_s.error / r.speed_m_per_s.value,
+                                                        r.frequency_hz.error / r.frequency_hz.value));
+  } else {
+    r.wavelength_m = Measured::unresolved(!r.speed_m_per_s.resolved ? r.speed_m_per_s.reason : r.frequency_hz.reason);
+  }
+  r.spacing_wavelength_m = dom.empty() ? Measured::unresolved(no_front_reason) : front_spacing(dom, r.reference_height_m);
+  return r;
+}
+
+WaveReport analyze_spacetime(const SpacetimeField& field, const TrackerConfig& config) {
+  const std::size_t nh = field.n_heights();
+  if (nh < 8 || field.vy_m_per_s.size() != field.n_times() * nh) {
+    // Not a usable field: say so instead of throwing (silo analyze reports it).
+    WaveReport r;
+    const std::string why = nh < 8 ? "the field has fewer than 8 height bins" : "vy is not [time × height]";
+    r.notes.push_back(why);
+    for (Measured* m : {&r.front_speed_m_per_s, &r.slant_stack_speed_m_per_s, &r.lag_speed_m_per_s, &r.speed_m_per_s,
+                        &r.passage_frequency_hz, &r.spectral_frequency_hz, &r.frequency_hz, &r.wavelength_m,
+                        &r.spacing_wavelength_m})
+      *m = Measured::unresolved(why);
+    return r;
+  }
+  WaveTracker tracker(field.height_m, config);
+  for (std::size_t k = 0; k < field.n_times(); ++k)
+    tracker.add_column(field.time_s[k], std::span<const double>(field.vy_m_per_s.data() + k * nh, nh));
+  return tracker.report();
+}
+
+}  // namespace silo::analysis

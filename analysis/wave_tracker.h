@@ -1,0 +1,70 @@
+// WaveTracker: finds the upward-travelling fronts of a spacetime field as its columns arrive, and
+// measures the run's wave speed, frequency and wavelength from the whole field seen so far.
+//
+// Per column: the normalised anomaly (anomaly.h) → ridges of each polarity (ridges.h) → linked into
+// tracks and confirmed fronts (track_linker.h); the normalised column also feeds, through a bounded
+// ring of recent columns, the slant stack (slant_stack.h), the lag correlation (lag_correlation.h)
+// and the Welch spectrum (welch_spectrum.h). Memory is bounded by the ring (a few thousand columns)
+// plus the confirmed fronts. Everything is causal and deterministic, so analyze_spacetime() on a
+// stored field gives exactly what the live tracker reported after its last column.
+//
+// The sample interval is taken as the median of the intervals seen (the first 4096); the global
+// estimators assume nominally uniform sampling.
+#pragma once
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "analysis/anomaly.h"
+#include "analysis/column_ring.h"
+#include "analysis/lag_correlation.h"
+#include "analysis/slant_stack.h"
+#include "analysis/spacetime.h"
+#include "analysis/track_linker.h"
+#include "analysis/wave_report.h"
+#include "analysis/welch_spectrum.h"
+
+namespace silo::analysis {
+
+// Incremental front tracker and wave measurements (not thread-safe: one thread feeds and asks).
+class WaveTracker {
+ public:
+  // Bin centres (increasing, uniform, at least 8 bins) and parameters.
+  explicit WaveTracker(std::vector<double> heights_m, TrackerConfig config = {});
+  // Takes the next column (its vy must have one value per bin; NaN = empty bin).
+  void add_column(const Column& column);
+  // Same, from a time and a vy row.
+  void add_column(double time_s, std::span<const double> vy_m_per_s);
+  // The confirmed fronts still being tracked, with their current heights.
+  std::vector<LiveFront> live_fronts() const;
+  // Every wave number from the columns so far (cheap enough to call once per frame).
+  WaveReport report() const;
+  // Bin centres.
+  const std::vector<double>& heights_m() const { return heights_m_; }
+  // The most recent normalised-anomaly column (for display), empty before the first column.
+  const std::vector<double>& last_normalised() const { return z_; }
+  // Columns taken so far.
+  std::int64_t columns() const { return columns_; }
+
+ private:
+  double sample_interval() const;
+  TrackerConfig cfg_;
+  std::vector<double> heights_m_;
+  double bin_m_;
+  AnomalyFilter anomaly_;
+  TrackLinker linker_;
+  std::unique_ptr<SlantStack> stack_;
+  std::unique_ptr<LagCorrelation> lag_;
+  std::unique_ptr<WelchSpectrum> spectrum_;
+  std::unique_ptr<ColumnRing> ring_;
+  std::vector<double> a_, z_, vy_;
+  std::vector<double> intervals_;
+  double last_time_ = 0;
+  std::int64_t columns_ = 0, detections_ = 0;
+};
+
+// Feeds every row of the field through a WaveTracker and returns its report (what `silo analyze` calls).
+// A field with fewer than 8 bins or a vy of the wrong size gives a report with everything unresolved.
+WaveReport analyze_spacetime(const SpacetimeField& field, const TrackerConfig& config = {});
+
+}  // namespace silo::analysis

@@ -1,0 +1,40 @@
+# app/: the silo executable (CLI, scene files, threads, store, GUI).
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+
+add_subdirectory(pipeline)
+add_subdirectory(store)
+add_subdirectory(gui)
+
+# The built-in default scene is assets/scenes/default.toml, compiled in.
+file(READ ${PROJECT_SOURCE_DIR}/assets/scenes/default.toml SILO_DEFAULT_SCENE)
+configure_file(default_scene.inc.in ${CMAKE_CURRENT_BINARY_DIR}/default_scene.inc @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/scenes/default.toml)
+
+add_library(silo_app STATIC
+  cmd_bench.cpp
+  cmd_run.cpp
+  cmd_analyze.cpp
+  cmd_gui.cpp
+  cmd_render.cpp
+  lammps_export.cpp
+  output_dir.cpp
+  packing_cache.cpp
+  progress.cpp
+  render_output.cpp
+  spacetime_history.cpp
+  store_output.cpp
+  run_consumer.cpp
+  scene_file.cpp
+  scene_keys.cpp
+  sinks.cpp
+  summary.cpp
+)
+target_include_directories(silo_app PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(silo_app PUBLIC silo_sim silo_analysis silo_render silo_pipeline silo_store silo_gui
+  CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::TOMLPP Threads::Threads)
+
+add_executable(silo main.cpp)
+target_link_libraries(silo PRIVATE silo_app)

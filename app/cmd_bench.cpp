@@ -1,0 +1,90 @@
+// silo bench: throughput of the flow phase of a settled scene, in particle-steps per second,
+// with the time per named phase and the cost of spacetime sampling at the default interval.
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#include "analysis/spacetime.h"
+#include "app/commands.h"
+#include "app/lammps_export.h"
+#include "app/packing_cache.h"
+#include "app/sampling.h"
+#include "app/scene_file.h"
+
+namespace silo::app {
+
+int bench_command(const GlobalOptions& g, const BenchOptions& o) {
+  Scene scene = load_scene(o.scene, o.sets);
+  if (o.threads > 0) scene.sim.threads = o.threads;
+  Progress progress(g.quiet);
+  Prepared prep = prepare_settled(scene.sim, progress, !g.no_cache);
+  sim::Engine& e = *prep.engine;
+  if (!o.export_lammps.empty()) write_lammps_data(o.export_lammps, e);
+
+  e.step(o.warmup);
+  e.phase_times() = {};
+  using Clock = std::chrono::steady_clock;
+  // The flow phase, timed; particle-steps counted step by step as particles leave.
+  const int sample_every = sample_every_steps(scene);
+  analysis::SpacetimeSampler sampler(scene.sim.height_m, scene.output.bin_height_m, scene.sim.width_m, scene.sim.depth_m);
+  double particle_steps = 0, sampling_s = 0;
+  const auto t0 = Clock::now();
+  int done = 0;
+  while (done < o.steps) {
+    const int chunk = std::min(sample_every, o.steps - done);
+    particle_steps += static_cast<double>(e.particle_count()) * chunk;
+    e.step(chunk);
+    done += chunk;
+    const auto s0 = Clock::now();
+    const sim::Particles& p = e.particles();
+    sampler.sample(e.time_s(), p.y, p.vy, p.radius);
+    sampling_s += std::chrono::duration<double>(Clock::now() - s0).count();
+  }
+  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  const double step_wall = wall - sampling_s;
+  const auto& t = e.phase_times();
+  const double rate = particle_steps / step_wall;
+  nlohmann::json j = {
+      {"scene", scene.name},
+      {"particles", e.particle_count()},
+      {"steps", o.steps},
+      {"threads", scene.sim.threads},
+      {"dt_s", scene.sim.dt_s},
+      {"wall_s", step_wall},
+      {"particle_steps_per_s", rate},
+      {"steps_per_s", o.steps / step_wall},
+      {"phases_s",
+       {{"neighbours", t.neighbours_s}, {"contacts", t.contacts_s}, {"walls", t.walls_s}, {"integration", t.integration_s},
+        {"checks", t.checks_s}}},
+      {"neighbour_builds", e.neighbours().builds},
+      {"pairs", e.neighbours().pair_count()},
+      {"sampling",
+       {{"interval_steps", sample_every},
+        {"interval_s", sample_every * scene.sim.dt_s},
+        {"wall_s", sampling_s},
+        {"fraction_of_step_time", sampling_s / step_wall}}},
+      {"settled_from_cache", prep.from_cache},
+      {"discharged", e.exits().size()},
+  };
+  if (o.json) {
+    std::cout << j.dump(2) << std::endl;
+    return 0;
+  }
+  std::printf("silo bench: %s, %zu particles, %d steps of flow, %d threads\n", scene.name.c_str(), e.particle_count(), o.steps,
+              scene.sim.threads);
+  std::printf("  throughput    %.3e particle-steps/s (%.0f steps/s)\n", rate, o.steps / step_wall);
+  const double tot = t.total();
+  auto row = [&](const char* name, double s) { std::printf("  %-13s %8.3f s  %5.1f%%\n", name, s, 100 * s / tot); };
+  row("neighbours", t.neighbours_s);
+  row("contacts", t.contacts_s);
+  row("walls", t.walls_s);
+  row("integration", t.integration_s);
+  row("checks", t.checks_s);
+  std::printf("  sampling      %8.3f s  %5.1f%% of step time (every %d steps = %.2g s)\n", sampling_s, 100 * sampling_s / step_wall,
+              sample_every, sample_every * scene.sim.dt_s);
+  return 0;
+}
+
+}  // namespace silo::app

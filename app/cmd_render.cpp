@@ -1,0 +1,87 @@
+// silo render RUN.h5 --out DIR: the stored frames drawn again (PNG, movie, spacetime image), no
+// simulation. The spacetime panel of each frame shows the stored columns up to that frame's time.
+#include <cmath>
+#include <cstdio>
+
+#include "analysis/derived.h"
+#include "app/commands.h"
+#include "app/output_dir.h"
+#include "app/scene_file.h"
+#include "app/store/analysis_bridge.h"
+#include "app/store/store_reader.h"
+#include "app/store_output.h"
+#include "render/run_sink.h"
+
+namespace silo::app {
+
+int render_command(const GlobalOptions& g, const std::string& file, const std::string& out_dir) {
+  store::StoreReader reader(file);
+  if (!reader.written_by_silo()) throw std::runtime_error(file + ": not a silo run file (no /scene written by silo); nothing to render");
+  const Scene scene = scene_from_attributes(reader.read_scene_attributes(), file);
+  const auto frames = reader.list_frames();
+  if (frames.empty()) throw std::runtime_error(file + ": holds no frames (/frames is empty; was output.store_frames off?)");
+  const analysis::SpacetimeField field = store::to_field(reader.read_spacetime());
+  OutputDir out(out_dir);
+  render::RenderOptions opt;
+  opt.width_px = scene.output.frame_width_px;
+  opt.height_px = scene.output.frame_height_px;
+  opt.png = scene.output.png;
+  opt.mp4 = scene.output.movie;
+  opt.fps = scene.output.movie_fps;
+  render::RunRenderSink sink(out.path(), opt);
+  const double vy = scene.render.vy_range_m_per_s > 0 ? scene.render.vy_range_m_per_s : render::default_vy_range_m_per_s(scene.sim);
+  render::FrameLabels labels;
+  labels.gravity_g = scene.sim.gravity_g;
+  labels.youngs_modulus_pa = scene.sim.youngs_modulus_pa;
+  labels.outlet_width_m = scene.sim.outlet_width_m;
+  labels.gamma = analysis::derived(scene.sim).gamma;
+  labels.title = scene.name;
+  std::vector<render::FrontMark> marks;
+  if (auto waves = reader.read_waves()) {
+    for (const auto& f : waves->fronts)
+      marks.push_back({static_cast<int>(f.id), f.birth_time_s, f.birth_height_m, f.speed_m_per_s, f.speed_err_m_per_s, f.end_time_s, std::nan(""), false});
+    labels.speed_m_per_s = waves->summary.speed_m_per_s;
+    labels.speed_err_m_per_s = waves->summary.speed_err_m_per_s;
+    labels.frequency_hz = waves->summary.frequency_hz;
+    labels.frequency_err_hz = waves->summary.frequency_err_hz;
+  }
+  const std::size_t nh = field.n_heights();
+  for (const auto& info : frames) {
+    render::FrameInput in = render::make_frame_input(reader.read_frame(info.index), scene.sim);
+    in.time_s = info.time_s;
+    in.vy_min_m_per_s = -vy;
+    in.vy_max_m_per_s = vy;
+    in.labels = labels;
+    std::size_t k = 0;
+    while (k < field.n_times() && field.time_s[k] <= info.time_s + 1e-12) ++k;
+    in.spacetime.times_s.assign(field.time_s.begin(), field.time_s.begin() + static_cast<std::ptrdiff_t>(k));
+    in.spacetime.heights_m = field.height_m;
+    in.spacetime.vy_m_per_s.assign(field.vy_m_per_s.begin(), field.vy_m_per_s.begin() + static_cast<std::ptrdiff_t>(k * nh));
+    in.spacetime.vmin_m_per_s = -0.5 * vy;
+    in.spacetime.vmax_m_per_s = 0.5 * vy;
+    in.spacetime.t_axis_min_s = 0.0;
+    in.spacetime.t_axis_max_s = scene.sim.drain_time_s;
+    for (const auto& m : marks)
+      if (m.birth_time_s <= info.time_s) in.fronts.push_back(m);
+    sink.add_frame(std::move(in));
+  }
+  render::SpacetimeField whole;
+  whole.times_s = field.time_s;
+  whole.heights_m = field.height_m;
+  whole.vy_m_per_s = field.vy_m_per_s;
+  whole.vmin_m_per_s = -0.5 * vy;
+  whole.vmax_m_per_s = 0.5 * vy;
+  const bool ok = sink.finish(whole, marks, labels);
+  if (!g.quiet) {
+    const auto t = sink.timings();
+    std::printf("silo render: %zu frames from %s -> %s/ (median draw %.1f ms, PNG %.1f ms)\n", frames.size(), file.c_str(),
+                out.path().c_str(), t.draw_ms, t.png_ms);
+  }
+  if (!ok) {
+    std::fprintf(stderr, "silo render: %s\n", sink.error().c_str());
+    return 3;
+  }
+  return 0;
+}
+
+}  // namespace silo::app

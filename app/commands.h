@@ -1,0 +1,37 @@
+// The silo subcommands. Each returns the process exit code; main.cpp parses the options.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace silo::app {
+
+struct GlobalOptions {
+  bool quiet = false;             // --quiet: no progress lines
+  bool no_cache = false;          // --no-cache: settle afresh, do not read or write the packing cache
+};
+
+struct RunOptions {
+  std::string scene;                   // empty = built-in default
+  std::vector<std::string> sets;       // --set key=value
+  std::string out = "runs/latest";     // --out DIR
+  bool no_render = false;              // --no-render
+  std::string resume;                  // --resume RUN.h5
+};
+
+struct BenchOptions {
+  std::string scene;
+  std::vector<std::string> sets;
+  int steps = 2000;                    // --steps
+  int warmup = 500;                    // --warmup (steps of flow before timing)
+  int threads = 0;                     // --threads (0 = the scene's)
+  bool json = false;                   // --json
+  std::string export_lammps;           // --export-lammps FILE
+};
+
+int run_command(const GlobalOptions& g, const RunOptions& o);
+int bench_command(const GlobalOptions& g, const BenchOptions& o);
+int analyze_command(const GlobalOptions& g, const std::string& file, bool json);
+int render_command(const GlobalOptions& g, const std::string& file, const std::string& out);
+int gui_command(const GlobalOptions& g, const std::string& scene, const std::vector<std::string>& sets);
+
+}  // namespace silo::app

@@ -1,0 +1,77 @@
+// silo: the command line. Subcommands run, bench, analyze, render, gui (docs/DESIGN.md).
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <iostream>
+
+#include "app/commands.h"
+#include "app/scene_file.h"
+#include "app/scene_keys.h"
+
+using namespace silo::app;
+
+int main(int argc, char** argv) {
+  CLI::App cli{"silo: an in-situ visualization laboratory for granular silo flow (DEM)"};
+  cli.require_subcommand(1);
+  GlobalOptions g;
+  cli.add_flag("-q,--quiet", g.quiet, "no progress output");
+  cli.add_flag("--no-cache", g.no_cache, "settle afresh; do not read or write the settled-packing cache");
+
+  RunOptions run;
+  bool list_keys = false;
+  auto* run_cmd = cli.add_subcommand("run", "run a scene end to end: settle, open the outlet, drain, measure, draw");
+  run_cmd->add_option("scene", run.scene, "scene file (TOML); none = the built-in default");
+  run_cmd->add_option("--set", run.sets, "override a scene key: --set key=value (e.g. E=1e6, G=2, D=10)");
+  run_cmd->add_option("--out", run.out, "output folder (summary.json, run.h5, frames/, movie.mp4)")->capture_default_str();
+  run_cmd->add_flag("--no-render", run.no_render, "no PNG frames or movie");
+  run_cmd->add_option("--resume", run.resume, "continue from the checkpoint in RUN.h5");
+  run_cmd->add_flag("--list-keys", list_keys, "list every scene key with its default and exit");
+  run_cmd->add_flag("-q,--quiet", g.quiet, "no progress output");
+
+  BenchOptions bench;
+  auto* bench_cmd = cli.add_subcommand("bench", "engine throughput of the flow phase, particle-steps/s, per phase");
+  bench_cmd->add_option("scene", bench.scene, "scene file (TOML); none = the built-in default");
+  bench_cmd->add_option("--set", bench.sets, "override a scene key: --set key=value");
+  bench_cmd->add_option("--steps", bench.steps, "timed steps")->capture_default_str()->check(CLI::PositiveNumber);
+  bench_cmd->add_option("--warmup", bench.warmup, "untimed steps of flow first")->capture_default_str()->check(CLI::NonNegativeNumber);
+  bench_cmd->add_option("--threads", bench.threads, "threads (0 = all cores)")->check(CLI::NonNegativeNumber);
+  bench_cmd->add_flag("--json", bench.json, "print JSON");
+  bench_cmd->add_option("--export-lammps", bench.export_lammps, "write the settled packing as a LAMMPS data file");
+  bench_cmd->add_flag("-q,--quiet", g.quiet, "no progress output");
+
+  std::string file, out_dir = "runs/render";
+  bool json = false;
+  auto* analyze_cmd = cli.add_subcommand("analyze", "recompute waves and discharge from a stored run (HDF5)");
+  analyze_cmd->add_option("file", file, "RUN.h5 (any HDF5 file with /spacetime/vy, /spacetime/time, /spacetime/height)")->required();
+  analyze_cmd->add_flag("--json", json, "print JSON");
+
+  auto* render_cmd = cli.add_subcommand("render", "draw the frames of a stored run again, without simulating");
+  render_cmd->add_option("file", file, "RUN.h5")->required();
+  render_cmd->add_option("--out", out_dir, "output folder")->capture_default_str();
+
+  std::string gui_scene;
+  std::vector<std::string> gui_sets;
+  auto* gui_cmd = cli.add_subcommand("gui", "explore a scene live in a window (needs a display)");
+  gui_cmd->add_option("scene", gui_scene, "scene file (TOML); none = the built-in default");
+  gui_cmd->add_option("--set", gui_sets, "override a scene key: --set key=value");
+
+  CLI11_PARSE(cli, argc, argv);
+  try {
+    if (run_cmd->parsed()) {
+      if (list_keys) {
+        std::cout << "# every scene key, with the built-in default's value\n"
+                  << scene_to_toml(load_scene("")) << std::endl;
+        return 0;
+      }
+      return run_command(g, run);
+    }
+    if (bench_cmd->parsed()) return bench_command(g, bench);
+    if (analyze_cmd->parsed()) return analyze_command(g, file, json);
+    if (render_cmd->parsed()) return render_command(g, file, out_dir);
+    if (gui_cmd->parsed()) return gui_command(g, gui_scene, gui_sets);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "silo: error: %s\n", e.what());
+    return 2;
+  }
+  return 1;
+}

@@ -1,0 +1,24 @@
+// OutputDir: the --out folder of a run. Files are written under a temporary name
+// (NAME.partial) and renamed when the run ends, so a folder never holds a half-written file
+// under its final name; a killed run leaves its .partial files, which stay readable.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace silo::app {
+
+class OutputDir {
+ public:
+  explicit OutputDir(std::string path);          // creates it; throws naming the folder if not writable
+  const std::string& path() const { return path_; }
+  std::string temp_path(const std::string& name);  // registers name, returns DIR/name.partial
+  std::string final_path(const std::string& name) const { return path_ + "/" + name; }
+  void commit_all();                                 // renames every registered file
+  std::vector<std::string> committed_names() const { return names_; }
+
+ private:
+  std::string path_;
+  std::vector<std::string> names_;
+};
+
+}  // namespace silo::app

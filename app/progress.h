@@ -1,0 +1,24 @@
+// Progress of long runs on stderr: a line redrawn in place on a terminal, plain periodic lines
+// when stderr is not a terminal (logs, CI), nothing with --quiet.
+#pragma once
+#include <chrono>
+#include <string>
+
+namespace silo::app {
+
+class Progress {
+ public:
+  Progress(bool quiet, double plain_interval_s = 10.0);
+  // phase: "settle" or "drain"; t and t_end simulated seconds; extra: e.g. "left 3120".
+  void update(const std::string& phase, double t_s, double t_end_s, double steps_per_s, const std::string& extra);
+  void finish();                               // ends the in-place line
+  void message(const std::string& line);       // a line of its own (warnings, notes)
+
+ private:
+  bool quiet_, tty_;
+  double plain_interval_s_;
+  bool open_line_ = false;
+  std::chrono::steady_clock::time_point last_, start_;
+};
+
+}  // namespace silo::app

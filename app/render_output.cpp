@@ -1,0 +1,80 @@
+#include "app/render_output.h"
+
+#include <cmath>
+
+#include "analysis/derived.h"
+#include "render/from_analysis.h"
+
+namespace silo::app {
+
+RenderOutput::RenderOutput(const Scene& scene, OutputDir& out, std::vector<double> heights_m)
+    : scene_(scene), history_(std::move(heights_m)) {
+  render::RenderOptions opt;
+  opt.width_px = scene.output.frame_width_px;
+  opt.height_px = scene.output.frame_height_px;
+  opt.png = scene.output.png;
+  opt.mp4 = scene.output.movie;
+  opt.fps = scene.output.movie_fps;
+  opt.spacetime_width_px = std::max(640, scene.output.frame_width_px);
+  opt.spacetime_height_px = std::max(360, scene.output.frame_height_px);
+  if (scene.render.zoom_m.size() == 4)
+    opt.zoom = render::WindowM{scene.render.zoom_m[0], scene.render.zoom_m[1], scene.render.zoom_m[2], scene.render.zoom_m[3]};
+  vy_range_ = scene.render.vy_range_m_per_s > 0 ? scene.render.vy_range_m_per_s : render::default_vy_range_m_per_s(scene.sim);
+  sink_ = std::make_unique<render::RunRenderSink>(out.path(), opt);
+}
+
+render::FrameLabels RenderOutput::labels() const {
+  render::FrameLabels l;
+  l.gravity_g = scene_.sim.gravity_g;
+  l.youngs_modulus_pa = scene_.sim.youngs_modulus_pa;
+  l.outlet_width_m = scene_.sim.outlet_width_m;
+  l.gamma = analysis::derived(scene_.sim).gamma;
+  l.title = scene_.name;
+  return l;
+}
+
+void RenderOutput::consume(const Frame& f, const analysis::WaveTracker& tracker) {
+  for (const auto& c : f.columns) history_.add(c);
+  if (!f.draw || !f.snapshot) return;
+  render::FrameInput in = render::make_frame_input(*f.snapshot, scene_.sim);
+  in.time_s = f.time_s;
+  in.vy_min_m_per_s = -vy_range_;
+  in.vy_max_m_per_s = vy_range_;
+  in.spacetime.times_s = history_.times_s();
+  in.spacetime.heights_m = history_.heights_m();
+  in.spacetime.vy_m_per_s = history_.vy_m_per_s();
+  in.spacetime.vmin_m_per_s = -0.5 * vy_range_;
+  in.spacetime.vmax_m_per_s = 0.5 * vy_range_;
+  in.spacetime.t_axis_min_s = 0.0;
+  in.spacetime.t_axis_max_s = scene_.sim.drain_time_s;
+  in.labels = labels();
+  // The live fronts and their current speeds (the global estimate is for the summary).
+  double sum_w = 0, sum = 0;
+  for (const auto& lf : tracker.live_fronts()) {
+    in.fronts.push_back(render::to_front_mark(lf));
+    if (std::isfinite(lf.speed_err_m_per_s) && lf.speed_err_m_per_s > 0) {
+      const double w = 1.0 / (lf.speed_err_m_per_s * lf.speed_err_m_per_s);
+      sum_w += w;
+      sum += w * lf.speed_m_per_s;
+    }
+  }
+  if (sum_w > 0) {
+    in.labels.speed_m_per_s = sum / sum_w;
+    in.labels.speed_err_m_per_s = 1.0 / std::sqrt(sum_w);
+  }
+  sink_->add_frame(std::move(in));
+}
+
+void RenderOutput::finish(const analysis::WaveReport& report) {
+  render::SpacetimeField field;
+  field.times_s = history_.times_s();
+  field.heights_m = history_.heights_m();
+  field.vy_m_per_s = history_.vy_m_per_s();
+  field.vmin_m_per_s = -0.5 * vy_range_;
+  field.vmax_m_per_s = 0.5 * vy_range_;
+  render::FrameLabels l = labels();
+  render::set_wave_labels(report, &l);
+  sink_->finish(field, render::to_front_marks(report), l);
+}
+
+}  // namespace silo::app

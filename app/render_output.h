@@ -1,0 +1,32 @@
+// The renderer as a sink of a run: each drawn Frame becomes a PNG and a movie frame with the live
+// spacetime panel and the tracked fronts; the end of the run writes the whole-run spacetime image.
+#pragma once
+#include <memory>
+
+#include "app/output_dir.h"
+#include "app/run_consumer.h"
+#include "app/spacetime_history.h"
+#include "render/run_sink.h"
+
+namespace silo::app {
+
+class RenderOutput : public FrameSink {
+ public:
+  RenderOutput(const Scene& scene, OutputDir& out, std::vector<double> heights_m);
+  void consume(const Frame& f, const analysis::WaveTracker& tracker) override;
+  void finish(const analysis::WaveReport& report) override;
+  void replay(const Frame& f) override {
+    for (const auto& c : f.columns) history_.add(c);
+  }
+  render::RenderTimings timings() const { return sink_->timings(); }
+  const std::string& error() const { return sink_->error(); }
+
+ private:
+  const Scene& scene_;
+  std::unique_ptr<render::RunRenderSink> sink_;
+  SpacetimeHistory history_;
+  double vy_range_ = 1.0;
+  render::FrameLabels labels() const;
+};
+
+}  // namespace silo::app

@@ -1,0 +1,20 @@
+#include "app/sinks.h"
+
+#include "app/render_output.h"
+
+namespace silo::app {
+
+RenderOutput* add_render_sink(RunConsumer& consumer, const Scene& scene, OutputDir& out, bool no_render, Progress& progress) {
+  if (no_render || !(scene.output.png || scene.output.movie)) return nullptr;
+  try {
+    auto r = std::make_unique<RenderOutput>(scene, out, consumer.tracker().heights_m());
+    RenderOutput* raw = r.get();
+    consumer.add_sink(std::move(r));
+    return raw;
+  } catch (const std::exception& e) {
+    progress.message(std::string("warning: rendering is off: ") + e.what());
+    return nullptr;
+  }
+}
+
+}  // namespace silo::app

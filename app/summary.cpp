@@ -1,0 +1,103 @@
+#include "app/summary.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "analysis/derived.h"
+#include "analysis/json.h"
+#include "app/scene_keys.h"
+
+namespace silo::app {
+namespace {
+
+nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+nlohmann::json scene_json(const Scene& s) {
+  nlohmann::json j;
+  for (const auto& k : scene_keys()) {
+    const double v = k.number(s);
+    if (k.type == KeyType::Real || k.type == KeyType::Integer) j[k.name] = v;
+    else if (k.type == KeyType::Boolean) j[k.name] = v != 0;
+    else if (k.type == KeyType::RealList) j[k.name] = nlohmann::json::parse(k.get(s));
+    else j[k.name] = nlohmann::json::parse(k.get(s));  // quoted text
+  }
+  j["source"] = s.source;
+  return j;
+}
+
+}  // namespace
+
+void write_summary(OutputDir& out, const RunRecord& r) {
+  const Scene& s = *r.scene;
+  nlohmann::json j;
+  j["scene"] = scene_json(s);
+  j["status"] = !r.error.empty() ? "failed" : (r.interrupted ? "interrupted" : "completed");
+  if (!r.error.empty()) j["error"] = r.error;
+  if (r.interrupted) {
+    j["interrupted"] = {{"signal", r.interrupt_signal}, {"at_simulated_time_s", r.simulated_s}, {"at_step", r.steps}};
+  }
+  j["settle"] = {{"simulated_s", r.settle.settle_time_s},
+                 {"steps", r.settle.settle_steps},
+                 {"kinetic_energy_per_particle_j", r.settle.ke_per_particle_j},
+                 {"converged", r.settle.converged},
+                 {"from_cache", r.settled_from_cache},
+                 {"init", s.sim.init == sim::InitMethod::Lattice ? "lattice" : "random"}};
+  j["steps"] = r.steps;
+  j["simulated_time_s"] = r.simulated_s;
+  j["wall_time_s"] = r.wall_s;
+  j["drain_wall_time_s"] = r.drain_wall_s;
+  j["particle_steps_per_s"] = r.drain_wall_s > 0 ? r.particle_steps / r.drain_wall_s : 0.0;
+  j["particles_discharged"] = r.discharged;
+  j["particles_left"] = r.particles_left;
+  j["discharge"] = analysis::to_json(r.discharge);
+  j["max_overlap_ratio"] = r.max_overlap_ratio;
+  j["packing_settled"] = analysis::to_json(r.packing_settled);
+  j["packing_mid_drain"] = analysis::to_json(r.packing_flow);
+  j["bulk_volume_fraction"] = number_or_null(r.packing_settled.bulk.phi);
+  j["coordination_number"] = number_or_null(r.packing_settled.bulk.coordination);
+  j["inertial_number_bulk"] = number_or_null(r.packing_flow.bulk.inertial_number);
+  j["inertial_number_outlet"] = number_or_null(r.packing_flow.outlet.inertial_number);
+  j["derived"] = analysis::to_json(analysis::derived(s.sim));
+  j["spacetime_sample_interval_s"] = r.sample_interval_s;
+  j["waves"] = analysis::to_json(r.waves);
+  j["frames_drawn"] = r.frames_drawn;
+  if (r.render_draw_median_s > 0)
+    j["render"] = {{"draw_median_s", r.render_draw_median_s},
+                   {"png_encode_median_s", r.render_encode_median_s},
+                   {"movie_write_median_s", r.render_movie_median_s}};
+  char hash[17];
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(r.state_hash));
+  j["state_hash"] = hash;
+  if (r.resumed_from_step >= 0) j["resumed_from_step"] = r.resumed_from_step;
+  j["warnings"] = r.warnings;
+  j["outputs"] = r.outputs;
+  const std::string path = out.temp_path("summary.json");
+  std::ofstream f(path);
+  f << j.dump(2) << "\n";
+}
+
+void print_run_summary(const RunRecord& r, const std::string& dir, bool quiet) {
+  if (quiet) return;
+  auto m = [](const analysis::Measured& x, const char* unit) {
+    char b[160];
+    if (x.resolved) std::snprintf(b, sizeof b, "%.4g +- %.2g %s", x.value, x.error, unit);
+    else std::snprintf(b, sizeof b, "unresolved (%s)", x.reason.c_str());
+    return std::string(b);
+  };
+  std::printf("silo run: %s -> %s/\n", r.scene->name.c_str(), dir.c_str());
+  std::printf("  %s: %lld steps, %.3f s simulated in %.1f s (%.3g particle-steps/s)\n",
+              r.error.empty() ? (r.interrupted ? "interrupted" : "completed") : "FAILED", static_cast<long long>(r.steps),
+              r.simulated_s, r.wall_s, r.drain_wall_s > 0 ? r.particle_steps / r.drain_wall_s : 0.0);
+  std::printf("  discharged %lld particles; rate %s\n", static_cast<long long>(r.discharged),
+              r.discharge.valid ? (std::to_string(r.discharge.rate_per_s) + " +- " + std::to_string(r.discharge.rate_err_per_s) + " /s").c_str()
+                                : ("unresolved (" + r.discharge.reason + ")").c_str());
+  std::printf("  waves: %d fronts; speed %s; frequency %s; wavelength %s\n", r.waves.n_fronts,
+              m(r.waves.speed_m_per_s, "m/s").c_str(), m(r.waves.frequency_hz, "Hz").c_str(), m(r.waves.wavelength_m, "m").c_str());
+  std::printf("  packing: bulk phi %.3f, coordination %.2f, max delta/R %.3f\n", r.packing_settled.bulk.phi,
+              r.packing_settled.bulk.coordination, r.max_overlap_ratio);
+}
+
+}  // namespace silo::app

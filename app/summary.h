@@ -1,0 +1,38 @@
+// summary.json: the record of a run, SI units in every key name.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "analysis/discharge.h"
+#include "analysis/packing.h"
+#include "analysis/wave_report.h"
+#include "app/output_dir.h"
+#include "app/scene.h"
+#include "sim/protocol.h"
+
+namespace silo::app {
+
+struct RunRecord {
+  const Scene* scene = nullptr;
+  sim::SettleResult settle;
+  bool settled_from_cache = false;
+  std::int64_t steps = 0;
+  double simulated_s = 0, wall_s = 0, drain_wall_s = 0, particle_steps = 0;
+  std::int64_t discharged = 0, particles_left = 0, frames_drawn = 0;
+  double max_overlap_ratio = 0, sample_interval_s = 0;
+  analysis::RateFit discharge;
+  analysis::PackingStats packing_settled, packing_flow;
+  analysis::WaveReport waves;
+  std::vector<std::string> warnings, outputs;
+  std::string error;                 // the SimError that stopped the run, if any
+  bool interrupted = false;
+  int interrupt_signal = 0;
+  double render_draw_median_s = 0, render_encode_median_s = 0, render_movie_median_s = 0;
+  std::uint64_t state_hash = 0;
+  std::int64_t resumed_from_step = -1;
+};
+
+void write_summary(OutputDir& out, const RunRecord& r);
+void print_run_summary(const RunRecord& r, const std::string& dir, bool quiet);
+
+}  // namespace silo::app

@@ -1,0 +1,63 @@
+// Adapters from analysis/ results to render's input structs (header-only: uses plain fields only,
+// so including it needs no link to silo_analysis).
+#pragma once
+#include <vector>
+
+#include "analysis/spacetime.h"
+#include "analysis/wave_report.h"
+#include "render/frame_input.h"
+
+namespace silo::render {
+
+// A confirmed front (finished or live) as drawn: live fronts are marked at their fitted height now.
+inline FrontMark to_front_mark(const analysis::Front& f) {
+  FrontMark m;
+  m.id = f.id;
+  m.birth_time_s = f.birth_time_s;
+  m.birth_height_m = f.birth_height_m;
+  m.speed_m_per_s = f.speed_m_per_s;
+  m.speed_err_m_per_s = f.speed_err_m_per_s;
+  m.last_time_s = f.death_time_s;
+  m.live = f.live;
+  m.current_height_m = f.live ? f.height_at(f.death_time_s) : kNaN;
+  return m;
+}
+
+// A live front from the tracker's live list.
+inline FrontMark to_front_mark(const analysis::LiveFront& f) {
+  FrontMark m;
+  m.id = f.id;
+  m.birth_time_s = f.birth_time_s;
+  m.birth_height_m = f.birth_height_m;
+  m.speed_m_per_s = f.speed_m_per_s;
+  m.speed_err_m_per_s = f.speed_err_m_per_s;
+  m.last_time_s = f.last_time_s;
+  m.current_height_m = f.current_height_m;
+  m.live = true;
+  return m;
+}
+
+// Every front of a report.
+inline std::vector<FrontMark> to_front_marks(const analysis::WaveReport& r) {
+  std::vector<FrontMark> out;
+  out.reserve(r.fronts.size());
+  for (const analysis::Front& f : r.fronts) out.push_back(to_front_mark(f));
+  return out;
+}
+
+// Copies a spacetime field (times, heights, vy) into the panel's input; the colour range is kept.
+inline void set_spacetime(const analysis::SpacetimeField& f, SpacetimeField* out) {
+  out->times_s = f.time_s;
+  out->heights_m = f.height_m;
+  out->vy_m_per_s = f.vy_m_per_s;
+}
+
+// Wave speed and frequency (value ± error; NaN stays "unresolved") from a report into the labels.
+inline void set_wave_labels(const analysis::WaveReport& r, FrameLabels* l) {
+  l->speed_m_per_s = r.speed_m_per_s.resolved ? r.speed_m_per_s.value : kNaN;
+  l->speed_err_m_per_s = r.speed_m_per_s.resolved ? r.speed_m_per_s.error : kNaN;
+  l->frequency_hz = r.frequency_hz.resolved ? r.frequency_hz.value : kNaN;
+  l->frequency_err_hz = r.frequency_hz.resolved ? r.frequency_hz.error : kNaN;
+}
+
+}  // namespace silo::render

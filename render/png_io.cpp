@@ -1,0 +1,94 @@
+#include "render/png_io.h"
+
+#include <png.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <vector>
+
+namespace silo::render {
+namespace {
+
+void set_error(std::string* e, const std::string& msg) {
+  if (e) *e = msg;
+}
+
+}  // namespace
+
+bool write_png(const std::string& path, const RgbImage& img, std::string* error, const PngOptions& opt) {
+  if (img.width <= 0 || img.height <= 0 || img.rgb.size() < static_cast<std::size_t>(img.width) * img.height * 3) {
+    set_error(error, "write_png: empty or inconsistent image");
+    return false;
+  }
+  const std::string tmp = path + ".tmp";
+  FILE* fp = std::fopen(tmp.c_str(), "wb");
+  if (!fp) {
+    set_error(error, "write_png: cannot open " + tmp);
+    return false;
+  }
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!png || !info || setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    std::fclose(fp);
+    std::remove(tmp.c_str());
+    set_error(error, "write_png: libpng error writing " + path);
+    return false;
+  }
+  png_init_io(png, fp);
+  png_set_compression_level(png, opt.compression_level);
+  png_set_compression_strategy(png, 3);        // Z_RLE: fast, good on flat regions
+  png_set_filter(png, 0, PNG_FILTER_UP);       // one cheap filter instead of adaptive selection
+  png_set_IHDR(png, info, img.width, img.height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  for (int y = 0; y < img.height; ++y) png_write_row(png, const_cast<png_bytep>(img.at(0, y)));
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  if (std::fclose(fp) != 0) {
+    std::remove(tmp.c_str());
+    set_error(error, "write_png: close failed for " + tmp);
+    return false;
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    set_error(error, "write_png: rename to " + path + " failed: " + ec.message());
+    return false;
+  }
+  return true;
+}
+
+bool read_png(const std::string& path, RgbImage* img, std::string* error) {
+  png_image im{};
+  im.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&im, path.c_str())) {
+    set_error(error, "read_png: " + path + ": " + im.message);
+    return false;
+  }
+  im.format = PNG_FORMAT_RGB;
+  img->resize(static_cast<int>(im.width), static_cast<int>(im.height));
+  if (!png_image_finish_read(&im, nullptr, img->rgb.data(), 0, nullptr)) {
+    set_error(error, "read_png: " + path + ": " + im.message);
+    png_image_free(&im);
+    return false;
+  }
+  return true;
+}
+
+PngWriter::PngWriter(std::string dir, std::string prefix, PngOptions opt)
+    : dir_(std::move(dir)), prefix_(std::move(prefix)), opt_(opt) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir_, ec);
+}
+
+std::string PngWriter::write(const RgbImage& img) {
+  char name[32];
+  std::snprintf(name, sizeof name, "%06d.png", count_);
+  const std::string path = (std::filesystem::path(dir_) / (prefix_ + name)).string();
+  if (!write_png(path, img, &error_, opt_)) return "";
+  ++count_;
+  return path;
+}
+
+}  // namespace silo::render

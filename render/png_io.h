@@ -1,0 +1,40 @@
+// PNG files through libpng. Writing favours speed (zlib level 1, the "up" filter, RLE-friendly
+// strategy), and goes to "<path>.tmp" first, then renames, so a reader never sees half a file.
+#pragma once
+#include <string>
+
+#include "render/image.h"
+
+namespace silo::render {
+
+// PNG encoding settings.
+struct PngOptions {
+  int compression_level = 1;  // zlib level 0..9 (1 = fast)
+};
+
+// Writes img to path atomically (tmp + rename). Returns false and sets *error on failure.
+bool write_png(const std::string& path, const RgbImage& img, std::string* error = nullptr,
+               const PngOptions& opt = {});
+// Reads an 8-bit RGB or RGBA PNG (alpha dropped, palettes/gray expanded). False on failure.
+bool read_png(const std::string& path, RgbImage* img, std::string* error = nullptr);
+
+// Writes frames as <dir>/<prefix>NNNNNN.png with a running index.
+class PngWriter {
+ public:
+  // Frames go to dir (created if missing) named prefix + 6-digit index + ".png".
+  explicit PngWriter(std::string dir, std::string prefix = "frame_", PngOptions opt = {});
+  // Writes the next frame; returns its path, or "" on failure (see error()).
+  std::string write(const RgbImage& img);
+  // Frames written so far.
+  int count() const { return count_; }
+  // Last error message.
+  const std::string& error() const { return error_; }
+
+ private:
+  std::string dir_, prefix_;
+  PngOptions opt_;
+  int count_ = 0;
+  std::string error_;
+};
+
+}  // namespace silo::render

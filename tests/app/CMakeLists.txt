@@ -1,0 +1,51 @@
+# Tests of app/: the pipeline (channel, fan-out, stop flag) and the HDF5 store.
+# The pipeline test is the one to run under ThreadSanitizer: configure with -DSILO_TSAN=ON (docs/store.md).
+
+add_executable(test_app_pipeline channel_test.cpp signals_test.cpp)
+target_link_libraries(test_app_pipeline PRIVATE silo_pipeline GTest::gtest_main)
+gtest_discover_tests(test_app_pipeline PROPERTIES LABELS app DISCOVERY_TIMEOUT 30)
+
+# The store tests create foreign files with the raw HDF5 C API, so they link HDF5 themselves.
+find_package(HDF5 REQUIRED COMPONENTS C)
+add_executable(test_app_store store_roundtrip_test.cpp store_errors_test.cpp store_crash_test.cpp store_test_util.cpp)
+target_link_libraries(test_app_store PRIVATE silo_store HDF5::HDF5 GTest::gtest_main)
+gtest_discover_tests(test_app_store PROPERTIES LABELS app DISCOVERY_TIMEOUT 30)
+
+# The GUI test needs a display: CTest runs it under a virtual X server (xvfb-run -a), where a missing
+# display is a failure (SILO_GUI_REQUIRE_DISPLAY=1), and once without DISPLAY for the one-line refusal.
+# -noreset: by default Xvfb resets whenever its last client disconnects, and a window opened during
+# the reset fails ("X11: Failed to open display"), about one in every few windows.
+if(TARGET silo_gui)
+  add_executable(test_app_gui gui_test.cpp)
+  target_link_libraries(test_app_gui PRIVATE silo_gui GTest::gtest_main)
+  find_program(SILO_XVFB_RUN xvfb-run)
+  if(SILO_XVFB_RUN)
+    add_test(NAME app_gui_under_xvfb
+             COMMAND ${SILO_XVFB_RUN} -a -s "-noreset -screen 0 1280x1024x24" env SILO_GUI_REQUIRE_DISPLAY=1
+                     $<TARGET_FILE:test_app_gui>)
+    set_tests_properties(app_gui_under_xvfb PROPERTIES LABELS app TIMEOUT 60)
+  endif()
+  add_test(NAME app_gui_without_display
+           COMMAND env -u DISPLAY -u WAYLAND_DISPLAY $<TARGET_FILE:test_app_gui> --gtest_filter=GuiDisplay.*)
+  set_tests_properties(app_gui_without_display PROPERTIES LABELS app TIMEOUT 30)
+endif()
+
+# The window and render/'s OSMesa renderer in one executable, libOSMesa first as in `silo`.
+if(TARGET silo_gui AND TARGET silo_render AND SILO_XVFB_RUN)
+  add_executable(test_app_gui_render gui_with_renderer_test.cpp)
+  target_link_libraries(test_app_gui_render PRIVATE silo_render silo_gui GTest::gtest_main)
+  add_test(NAME app_gui_with_renderer_under_xvfb
+           COMMAND ${SILO_XVFB_RUN} -a -s "-noreset -screen 0 1280x1024x24" env SILO_GUI_REQUIRE_DISPLAY=1
+                   $<TARGET_FILE:test_app_gui_render>)
+  set_tests_properties(app_gui_with_renderer_under_xvfb PROPERTIES LABELS app TIMEOUT 60)
+endif()
+
+# Scene files and the command line (lead's): unit tests of the scene reader, and end-to-end runs of
+# the silo binary on a tiny scene (tests/app/scenes/tiny.toml, a few seconds each).
+if(TARGET silo)
+  add_executable(test_app_cli scene_file_test.cpp cli_test.cpp)
+  target_link_libraries(test_app_cli PRIVATE silo_app GTest::gtest_main)
+  target_compile_definitions(test_app_cli PRIVATE SILO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SILO_BINARY="$<TARGET_FILE:silo>")
+  add_dependencies(test_app_cli silo)
+  gtest_discover_tests(test_app_cli PROPERTIES LABELS app ENVIRONMENT "OMP_WAIT_POLICY=passive" DISCOVERY_TIMEOUT 30)
+endif()

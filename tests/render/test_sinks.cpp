@@ -1,0 +1,138 @@
+// Sinks: PNG round trip, atomic write, and an MP4 checked with ffprobe (frame count, size, codec).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "render/demo/synthetic_scene.h"
+#include "render/frame_renderer.h"
+#include "render/mp4_writer.h"
+#include "render/png_io.h"
+#include "render/run_sink.h"
+
+using namespace silo::render;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path out_dir(const std::string& name) {
+  const fs::path p = fs::path(SILO_RENDER_OUTPUT_DIR) / name;
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+std::string run(const std::string& cmd) {
+  std::string out;
+  FILE* f = popen(cmd.c_str(), "r");
+  if (!f) return out;
+  char buf[256];
+  while (std::fgets(buf, sizeof buf, f)) out += buf;
+  pclose(f);
+  return out;
+}
+
+}  // namespace
+
+TEST(Png, RoundTripIsExactAndLeavesNoTempFile) {
+  RgbImage img;
+  img.resize(37, 23);  // odd sizes on purpose
+  for (std::size_t i = 0; i < img.rgb.size(); ++i) img.rgb[i] = static_cast<std::uint8_t>((i * 7919) % 251);
+  const fs::path dir = out_dir("png");
+  PngWriter w(dir.string());
+  const std::string path = w.write(img);
+  ASSERT_FALSE(path.empty()) << w.error();
+  EXPECT_EQ(fs::path(path).filename(), "frame_000000.png");
+  EXPECT_FALSE(fs::exists(path + ".tmp"));
+  RgbImage back;
+  ASSERT_TRUE(read_png(path, &back));
+  EXPECT_EQ(back.width, 37);
+  EXPECT_EQ(back.height, 23);
+  EXPECT_EQ(back.rgb, img.rgb);
+  EXPECT_EQ(fs::path(w.write(img)).filename(), "frame_000001.png");
+}
+
+TEST(Mp4, FfprobeSeesTenH264FramesOfTheRightSize) {
+  ASSERT_FALSE(find_executable("ffprobe").empty()) << "ffprobe missing: apt-get install ffmpeg";
+  const fs::path movie = out_dir("mp4") / "movie.mp4";
+  FrameRenderer r(160, 96);
+  Mp4Writer w;
+  Mp4Options opt;
+  opt.fps = 10;
+  ASSERT_TRUE(w.open(movie.string(), 160, 96, opt)) << w.error();
+  FrameInput in;
+  RgbImage img;
+  for (int k = 0; k < 10; ++k) {
+    demo::make_synthetic_scene(&in, 200, 0.2 * k, 0.05);
+    r.render(in, &img);
+    ASSERT_TRUE(w.write(img)) << w.error();
+  }
+  ASSERT_TRUE(w.close()) << w.error();
+  const std::string probe = run("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                                "stream=codec_name,width,height,nb_read_frames -of csv=p=0 '" + movie.string() + "'");
+  // csv order follows ffprobe's stream fields: codec_name, width, height, nb_read_frames.
+  EXPECT_EQ(probe, "h264,160,96,10\n");
+}
+
+TEST(Mp4, MissingFfmpegAndOddSizesAreReportedClearly) {
+  Mp4Writer w;
+  Mp4Options opt;
+  opt.ffmpeg = "/nonexistent/ffmpeg";
+  EXPECT_FALSE(w.open((fs::path(SILO_RENDER_OUTPUT_DIR) / "never.mp4").string(), 160, 96, opt));
+  EXPECT_NE(w.error().find("not found"), std::string::npos) << w.error();
+  EXPECT_FALSE(w.open((fs::path(SILO_RENDER_OUTPUT_DIR) / "never.mp4").string(), 161, 96));
+  EXPECT_NE(w.error().find("even"), std::string::npos) << w.error();
+}
+
+TEST(SpacetimeImage, WholeRunPngIsWritten) {
+  FrameInput in;
+  demo::make_synthetic_scene(&in, 300, 4.0, 0.05);
+  const fs::path p = out_dir("spacetime") / "spacetime.png";
+  std::string err;
+  ASSERT_TRUE(write_spacetime_png(p.string(), in.spacetime, in.fronts, in.labels, 320, 180, &err)) << err;
+  RgbImage img;
+  ASSERT_TRUE(read_png(p.string(), &img));
+  EXPECT_EQ(img.width, 320);
+  EXPECT_EQ(img.height, 180);
+}
+
+TEST(RunRenderSink, WritesFramesMovieAndSpacetimeIntoTheOutFolder) {
+  const fs::path dir = out_dir("run");
+  RenderOptions opt;
+  opt.width_px = 160;
+  opt.height_px = 96;
+  opt.spacetime_width_px = 200;
+  opt.spacetime_height_px = 120;
+  FrameInput in;
+  {
+    RunRenderSink sink(dir.string(), opt);
+    for (int k = 0; k < 3; ++k) {
+      demo::make_synthetic_scene(&in, 100, 0.5 * k, 0.05);
+      ASSERT_TRUE(sink.add_frame(in)) << sink.error();
+    }
+    ASSERT_TRUE(sink.finish(in.spacetime, in.fronts, in.labels)) << sink.error();
+    EXPECT_EQ(sink.timings().frames, 3);
+  }
+  for (const char* f : {"frames/frame_000000.png", "frames/frame_000002.png", "movie.mp4", "spacetime.png"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  EXPECT_FALSE(fs::exists(dir / "frames/frame_000003.png"));
+  RgbImage st;
+  ASSERT_TRUE(read_png((dir / "spacetime.png").string(), &st));
+  EXPECT_EQ(st.width, 200);
+  const std::string probe = run("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                                "stream=nb_read_frames -of csv=p=0 '" + (dir / "movie.mp4").string() + "'");
+  EXPECT_EQ(probe, "3\n");
+}
+
+TEST(RunRenderSink, ParsesZoomWindows) {
+  WindowM w;
+  ASSERT_TRUE(parse_window("20,-2,43,12", &w));
+  EXPECT_DOUBLE_EQ(w.x0_m, 20);
+  EXPECT_DOUBLE_EQ(w.y0_m, -2);
+  EXPECT_DOUBLE_EQ(w.x1_m, 43);
+  EXPECT_DOUBLE_EQ(w.y1_m, 12);
+  EXPECT_FALSE(parse_window("20,-2,43", &w));
+  EXPECT_FALSE(parse_window("5,5,1,10", &w));  // x1 < x0
+  EXPECT_FALSE(parse_window("1,2,3,4x", &w));
+}
