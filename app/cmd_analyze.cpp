@@ -5,12 +5,14 @@
 
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "analysis/derived.h"
 #include "analysis/discharge.h"
 #include "analysis/json.h"
 #include "analysis/wave_tracker.h"
 #include "app/commands.h"
+#include "app/sampling.h"
 #include "app/store/analysis_bridge.h"
 #include "app/store/store_reader.h"
 #include "app/store_output.h"
@@ -22,7 +24,11 @@ int analyze_command(const GlobalOptions&, const std::string& file, bool json) {
   store::SpacetimeData data = reader.read_spacetime();
   const std::string warning = data.warning;
   const analysis::SpacetimeField field = store::to_field(std::move(data));
-  const analysis::WaveReport waves = analysis::analyze_spacetime(field);
+  // The run's tracker settings when the file says what scene it holds (silo's own files).
+  const auto attributes = reader.read_scene_attributes();
+  std::optional<Scene> scene;
+  if (!attributes.empty() && reader.written_by_silo()) scene = scene_from_attributes(attributes, file);
+  const analysis::WaveReport waves = analysis::analyze_spacetime(field, scene ? tracker_config(*scene) : analysis::TrackerConfig{});
   nlohmann::json j;
   j["file"] = file;
   j["spacetime"] = {{"columns", field.n_times()}, {"heights", field.n_heights()}};
@@ -35,11 +41,7 @@ int analyze_command(const GlobalOptions&, const std::string& file, bool json) {
     j["discharge"] = analysis::to_json(rate);
     j["particles_discharged"] = exits.time_s.size();
   }
-  const auto attributes = reader.read_scene_attributes();
-  if (!attributes.empty() && reader.written_by_silo()) {
-    const Scene scene = scene_from_attributes(attributes, file);
-    j["derived"] = analysis::to_json(analysis::derived(scene.sim));
-  }
+  if (scene) j["derived"] = analysis::to_json(analysis::derived(scene->sim));
   if (json) {
     std::cout << j.dump(2) << std::endl;
     return 0;

@@ -68,7 +68,7 @@ int gui_command(const GlobalOptions& g, const std::string& scene_path, const std
   // Simulation thread.
   std::thread sim_thread([&] {
     analysis::SpacetimeSampler sampler(scene.sim.height_m, scene.output.bin_height_m, scene.sim.width_m, scene.sim.depth_m);
-    analysis::WaveTracker tracker(sampler.heights_m());
+    analysis::WaveTracker tracker(sampler.heights_m(), tracker_config(scene));
     SpacetimeHistory history(sampler.heights_m(), 2048);
     const int chunk = sample_every_steps(scene);
     const int frame_steps = std::max(chunk, static_cast<int>(std::lround(0.02 / scene.sim.dt_s)));

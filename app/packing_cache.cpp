@@ -21,7 +21,7 @@ std::string settle_key(const sim::SimConfig& c) {
   std::ostringstream s;
   s.precision(17);
   // Version tag first: bump it when the engine's settling changes.
-  s << "v1|" << c.count << '|' << c.diameter_m << '|' << c.density_kg_per_m3 << '|' << c.youngs_modulus_pa << '|'
+  s << "v2|" << c.count << '|' << c.diameter_m << '|' << c.density_kg_per_m3 << '|' << c.youngs_modulus_pa << '|'
     << c.poisson_ratio << '|' << c.restitution << '|' << c.friction << '|' << c.width_m << '|' << c.height_m << '|'
     << c.depth_m << '|' << c.gravity_g << '|' << c.dt_s << '|' << static_cast<int>(c.init) << '|' << c.seed << '|'
     << c.init_speed_m_per_s << '|' << c.settle_ke_per_particle_j << '|' << c.settle_max_time_s << '|'

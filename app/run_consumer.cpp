@@ -1,8 +1,11 @@
 #include "app/run_consumer.h"
 
+#include "app/sampling.h"
+
 namespace silo::app {
 
-RunConsumer::RunConsumer(const Scene&, std::vector<double> heights_m) : tracker_(std::move(heights_m)) {}
+RunConsumer::RunConsumer(const Scene& scene, std::vector<double> heights_m)
+    : tracker_(std::move(heights_m), tracker_config(scene)) {}
 
 void RunConsumer::consume(const Frame& f) {
   for (const auto& c : f.columns) tracker_.add_column(c);

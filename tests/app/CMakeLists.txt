@@ -43,9 +43,12 @@ endif()
 # Scene files and the command line (lead's): unit tests of the scene reader, and end-to-end runs of
 # the silo binary on a tiny scene (tests/app/scenes/tiny.toml, a few seconds each).
 if(TARGET silo)
-  add_executable(test_app_cli scene_file_test.cpp cli_test.cpp)
-  target_link_libraries(test_app_cli PRIVATE silo_app GTest::gtest_main)
-  target_compile_definitions(test_app_cli PRIVATE SILO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SILO_BINARY="$<TARGET_FILE:silo>")
+  add_executable(test_app_cli scene_file_test.cpp cli_test.cpp cli_files_test.cpp
+                 ${PROJECT_SOURCE_DIR}/tests/render/image_compare.cpp)
+  target_include_directories(test_app_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests/render)
+  target_link_libraries(test_app_cli PRIVATE silo_app HDF5::HDF5 GTest::gtest_main)
+  target_compile_definitions(test_app_cli PRIVATE SILO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SILO_BINARY="$<TARGET_FILE:silo>"
+    SILO_RENDER_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/baselines" SILO_RENDER_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
   add_dependencies(test_app_cli silo)
-  gtest_discover_tests(test_app_cli PROPERTIES LABELS app ENVIRONMENT "OMP_WAIT_POLICY=passive" DISCOVERY_TIMEOUT 30)
+  gtest_discover_tests(test_app_cli PROPERTIES LABELS app ENVIRONMENT "OMP_WAIT_POLICY=passive;DISPLAY=" DISCOVERY_TIMEOUT 30)
 endif()

@@ -3,46 +3,20 @@
 // nothing half-written.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
+
+#include "cli_support.h"
 
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Result {
-  int code;
-  std::string output;
-};
-
-// Runs the silo binary with the arguments, stderr merged into the output, the cache in a temp dir.
-Result silo(const std::string& args) {
-  const std::string cache = ::testing::TempDir() + "/silo-cli-cache";
-  const std::string cmd = "SILO_CACHE_DIR=" + cache + " " + std::string(SILO_BINARY) + " " + args + " 2>&1";
-  Result r{-1, ""};
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  while (fgets(buf.data(), buf.size(), p)) r.output += buf.data();
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-std::string tiny() { return std::string(SILO_SOURCE_DIR) + "/tests/app/scenes/tiny.toml"; }
-std::string fresh_dir(const std::string& name) {
-  const std::string d = ::testing::TempDir() + "/" + name;
-  fs::remove_all(d);
-  return d;
-}
+using namespace silo::test;
 
 TEST(Cli, RunWritesSummaryWithMeasurements) {
   const std::string out = fresh_dir("cli-run");
-  const Result r = silo("run " + tiny() + " --no-render --quiet --out " + out);
+  const Result r = run_silo("run " + tiny() + " --no-render --quiet --out " + out);
   ASSERT_EQ(r.code, 0) << r.output;
   std::ifstream f(out + "/summary.json");
   ASSERT_TRUE(f) << "no summary.json";
@@ -64,8 +38,8 @@ TEST(Cli, RunWritesSummaryWithMeasurements) {
 
 TEST(Cli, SecondRunReusesTheSettledPacking) {
   const std::string out = fresh_dir("cli-cache");
-  ASSERT_EQ(silo("run " + tiny() + " --no-render --quiet --out " + out).code, 0);
-  ASSERT_EQ(silo("run " + tiny() + " --no-render --quiet --out " + out + "2").code, 0);
+  ASSERT_EQ(run_silo("run " + tiny() + " --no-render --quiet --out " + out).code, 0);
+  ASSERT_EQ(run_silo("run " + tiny() + " --no-render --quiet --out " + out + "2").code, 0);
   std::ifstream a(out + "/summary.json"), b(out + "2/summary.json");
   const auto ja = nlohmann::json::parse(a), jb = nlohmann::json::parse(b);
   EXPECT_TRUE(jb["settle"]["from_cache"].get<bool>());
@@ -74,7 +48,7 @@ TEST(Cli, SecondRunReusesTheSettledPacking) {
 }
 
 TEST(Cli, MissingSceneFile) {
-  const Result r = silo("run /no/such/scene.toml --quiet --out " + fresh_dir("cli-missing"));
+  const Result r = run_silo("run /no/such/scene.toml --quiet --out " + fresh_dir("cli-missing"));
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("/no/such/scene.toml: cannot open the scene file"), std::string::npos) << r.output;
 }
@@ -83,17 +57,17 @@ TEST(Cli, MalformedToml) {
   const std::string bad = ::testing::TempDir() + "/malformed.toml";
   std::ofstream(bad) << "[silo\nwidth_m = 3\n";
   const std::string out = fresh_dir("cli-malformed");
-  const Result r = silo("run " + bad + " --quiet --out " + out);
+  const Result r = run_silo("run " + bad + " --quiet --out " + out);
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("malformed TOML"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out + "/summary.json"));
 }
 
 TEST(Cli, UnknownKeyAndValueOutOfRange) {
-  Result r = silo("run --set silo.outlet_width=3 --quiet --out " + fresh_dir("cli-unknown"));
+  Result r = run_silo("run --set silo.outlet_width=3 --quiet --out " + fresh_dir("cli-unknown"));
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("unknown key 'silo.outlet_width' (did you mean 'silo.outlet_width_m'?)"), std::string::npos) << r.output;
-  r = silo("run --set E=1e7 --set dt=5e-4 --quiet --out " + fresh_dir("cli-dt"));
+  r = run_silo("run --set E=1e7 --set dt=5e-4 --quiet --out " + fresh_dir("cli-dt"));
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("time.dt_s = 0.0005: must be > 0 and at most the stability limit"), std::string::npos) << r.output;
 }
@@ -101,13 +75,13 @@ TEST(Cli, UnknownKeyAndValueOutOfRange) {
 TEST(Cli, UnwritableOutputFolder) {
   const std::string file = ::testing::TempDir() + "/a-plain-file";
   std::ofstream(file) << "x";
-  const Result r = silo("run " + tiny() + " --quiet --out " + file + "/sub");
+  const Result r = run_silo("run " + tiny() + " --quiet --out " + file + "/sub");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("cannot create the output folder"), std::string::npos) << r.output;
 }
 
 TEST(Cli, BenchReportsThroughputAndPhases) {
-  const Result r = silo("bench " + tiny() + " --steps 200 --warmup 50 --json --quiet");
+  const Result r = run_silo("bench " + tiny() + " --steps 200 --warmup 50 --json --quiet");
   ASSERT_EQ(r.code, 0) << r.output;
   const auto j = nlohmann::json::parse(r.output.substr(r.output.find('{')));
   EXPECT_GT(j["particle_steps_per_s"].get<double>(), 0.0);

@@ -1,0 +1,132 @@
+// The run's files as scripts use them: frames asked for by time match their baselines, a stored
+// run analyzes to the same waves, Ctrl-C leaves valid files, and foreign or corrupt HDF5 input is
+// refused clearly.
+#include <gtest/gtest.h>
+#include <hdf5.h>
+#include <nlohmann/json.hpp>
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "cli_support.h"
+#include "image_compare.h"
+#include "render/png_io.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace silo::test;
+
+nlohmann::json read_json(const std::string& path) {
+  std::ifstream f(path);
+  return nlohmann::json::parse(f);
+}
+
+// Frames picked by simulated time (output.frame_times_s) are written, and match the baselines in
+// tests/app/baselines within 2% of pixels (a pixel differs when a channel is off by more than 12).
+// The run is deterministic, so only rasterisation differences of another machine's Mesa could move them.
+TEST(CliFiles, FramesPickedByTimeMatchTheirBaselines) {
+  const std::string out = fresh_dir("cli-frames");
+  const Result r = run_silo("run " + tiny() + " --quiet --out " + out +
+                        " --set output.frame_interval_s=0 --set output.frame_times_s=[0.3,0.6] --set output.movie=false");
+  ASSERT_EQ(r.code, 0) << r.output;
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(out + "/frames")) n += e.path().extension() == ".png";
+  EXPECT_EQ(n, 2);
+  const char* names[] = {"tiny_t0.3", "tiny_t0.6"};
+  for (int k = 0; k < 2; ++k) {
+    silo::render::RgbImage img;
+    std::string err;
+    ASSERT_TRUE(silo::render::read_png(out + "/frames/frame_00000" + std::to_string(k) + ".png", &img, &err)) << err;
+    EXPECT_EQ(img.width, 320);
+    EXPECT_EQ(img.height, 240);
+    const auto c = silo::render::test::compare_with_baseline(img, names[k], 0.02);
+    EXPECT_TRUE(c.pass) << c.message;
+  }
+  EXPECT_TRUE(fs::exists(out + "/spacetime.png"));
+}
+
+// silo analyze on the stored file gives the waves and the discharge of the live run.
+TEST(CliFiles, AnalyzeReproducesTheRunFromTheStoredFile) {
+  const std::string out = fresh_dir("cli-analyze");
+  ASSERT_EQ(run_silo("run " + tiny() + " --quiet --no-render --out " + out).code, 0);
+  const Result a = run_silo("analyze " + out + "/run.h5 --json");
+  ASSERT_EQ(a.code, 0) << a.output;
+  const auto j = nlohmann::json::parse(a.output.substr(a.output.find('{')));
+  const auto s = read_json(out + "/summary.json");
+  EXPECT_EQ(j["waves"], s["waves"]);
+  EXPECT_EQ(j["particles_discharged"], s["particles_discharged"]);
+  EXPECT_EQ(j["discharge"], s["discharge"]);
+}
+
+// SIGINT: the run stops at the next chunk, closes run.h5 and the movie valid, and summary.json says
+// it was interrupted and when.
+TEST(CliFiles, InterruptStopsCleanlyWithValidFiles) {
+  const std::string out = fresh_dir("cli-sigint");
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const std::string cache = ::testing::TempDir() + "/silo-cli-cache";
+    setenv("SILO_CACHE_DIR", cache.c_str(), 1);
+    freopen("/dev/null", "w", stdout);
+    freopen("/dev/null", "w", stderr);
+    execl(SILO_BINARY, SILO_BINARY, "run", tiny().c_str(), "--quiet", "--out", out.c_str(), "--set", "drain=60", nullptr);
+    _exit(127);
+  }
+  // Wait until the drain has started (run.h5.partial exists), then half a second more.
+  for (int k = 0; k < 600 && !fs::exists(out + "/run.h5.partial"); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const auto s = read_json(out + "/summary.json");
+  EXPECT_EQ(s["status"], "interrupted");
+  EXPECT_EQ(s["interrupted"]["signal"], SIGINT);
+  EXPECT_GT(s["interrupted"]["at_simulated_time_s"].get<double>(), 0.0);
+  EXPECT_LT(s["interrupted"]["at_simulated_time_s"].get<double>(), 60.0);
+  EXPECT_TRUE(fs::exists(out + "/movie.mp4"));
+  EXPECT_EQ(run_silo("analyze " + out + "/run.h5").code, 0);
+  // And it can be continued from its last checkpoint.
+  const Result resumed = run_silo("run --resume " + out + "/run.h5 --quiet --no-render --set drain=" +
+                              std::to_string(s["interrupted"]["at_simulated_time_s"].get<double>() + 0.2));
+  EXPECT_EQ(resumed.code, 0) << resumed.output;
+}
+
+TEST(CliFiles, CorruptAndForeignFilesAreRefusedClearly) {
+  const std::string dir = fresh_dir("cli-foreign");
+  fs::create_directories(dir);
+  const std::string text = dir + "/notes.h5";
+  std::ofstream(text) << "this is not HDF5\n";
+  // A foreign HDF5 file without the spacetime datasets.
+  const std::string foreign = dir + "/foreign.h5";
+  const hid_t f = H5Fcreate(foreign.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  const hid_t g = H5Gcreate2(f, "/something_else", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  H5Gclose(g);
+  H5Fclose(f);
+  for (const std::string& cmd : {"analyze " + text, "render " + text + " --out " + dir + "/r1", "run --resume " + text}) {
+    const Result r = run_silo(cmd);
+    EXPECT_EQ(r.code, 2) << cmd;
+    EXPECT_NE(r.output.find(text), std::string::npos) << cmd << ": " << r.output;
+  }
+  Result r = run_silo("analyze " + foreign);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("/spacetime"), std::string::npos) << r.output;
+  r = run_silo("render " + foreign + " --out " + dir + "/r2");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("not a silo run file"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir + "/r2/movie.mp4"));
+  r = run_silo("run --resume " + foreign);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("checkpoint"), std::string::npos) << r.output;
+  r = run_silo("analyze /no/such/run.h5");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("/no/such/run.h5"), std::string::npos) << r.output;
+}
+
+}  // namespace

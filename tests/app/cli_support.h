@@ -1,0 +1,41 @@
+// Running the silo binary from the CLI tests: stdout and stderr merged, the settled-packing cache in
+// the test's temp dir.
+#pragma once
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+namespace silo::test {
+
+struct Result {
+  int code;
+  std::string output;
+};
+
+inline std::string cache_env() { return "SILO_CACHE_DIR=" + ::testing::TempDir() + "/silo-cli-cache "; }
+
+inline Result run_silo(const std::string& args) {
+  const std::string cmd = cache_env() + std::string(SILO_BINARY) + " " + args + " 2>&1";
+  Result r{-1, ""};
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf;
+  while (fgets(buf.data(), buf.size(), p)) r.output += buf.data();
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+inline std::string tiny() { return std::string(SILO_SOURCE_DIR) + "/tests/app/scenes/tiny.toml"; }
+
+inline std::string fresh_dir(const std::string& name) {
+  const std::string d = ::testing::TempDir() + "/" + name;
+  std::filesystem::remove_all(d);
+  return d;
+}
+
+}  // namespace silo::test
