@@ -57,8 +57,8 @@ int render_command(const GlobalOptions& g, const std::string& file, const std::s
     in.spacetime.times_s.assign(field.time_s.begin(), field.time_s.begin() + static_cast<std::ptrdiff_t>(k));
     in.spacetime.heights_m = field.height_m;
     in.spacetime.vy_m_per_s.assign(field.vy_m_per_s.begin(), field.vy_m_per_s.begin() + static_cast<std::ptrdiff_t>(k * nh));
-    in.spacetime.vmin_m_per_s = -0.5 * vy;
-    in.spacetime.vmax_m_per_s = 0.5 * vy;
+    in.spacetime.vmin_m_per_s = -vy;
+    in.spacetime.vmax_m_per_s = vy;
     in.spacetime.t_axis_min_s = 0.0;
     in.spacetime.t_axis_max_s = scene.sim.drain_time_s;
     for (const auto& m : marks)
@@ -69,8 +69,8 @@ int render_command(const GlobalOptions& g, const std::string& file, const std::s
   whole.times_s = field.time_s;
   whole.heights_m = field.height_m;
   whole.vy_m_per_s = field.vy_m_per_s;
-  whole.vmin_m_per_s = -0.5 * vy;
-  whole.vmax_m_per_s = 0.5 * vy;
+  whole.vmin_m_per_s = -vy;
+  whole.vmax_m_per_s = vy;
   const bool ok = sink.finish(whole, marks, labels);
   if (!g.quiet) {
     const auto t = sink.timings();

@@ -43,8 +43,8 @@ void RenderOutput::consume(const Frame& f, const analysis::WaveTracker& tracker)
   in.spacetime.times_s = history_.times_s();
   in.spacetime.heights_m = history_.heights_m();
   in.spacetime.vy_m_per_s = history_.vy_m_per_s();
-  in.spacetime.vmin_m_per_s = -0.5 * vy_range_;
-  in.spacetime.vmax_m_per_s = 0.5 * vy_range_;
+  in.spacetime.vmin_m_per_s = -vy_range_;
+  in.spacetime.vmax_m_per_s = vy_range_;
   in.spacetime.t_axis_min_s = 0.0;
   in.spacetime.t_axis_max_s = scene_.sim.drain_time_s;
   in.labels = labels();
@@ -70,8 +70,8 @@ void RenderOutput::finish(const analysis::WaveReport& report) {
   field.times_s = history_.times_s();
   field.heights_m = history_.heights_m();
   field.vy_m_per_s = history_.vy_m_per_s();
-  field.vmin_m_per_s = -0.5 * vy_range_;
-  field.vmax_m_per_s = 0.5 * vy_range_;
+  field.vmin_m_per_s = -vy_range_;
+  field.vmax_m_per_s = vy_range_;
   render::FrameLabels l = labels();
   render::set_wave_labels(report, &l);
   sink_->finish(field, render::to_front_marks(report), l);

@@ -21,7 +21,8 @@ int px(double font, double units) { return static_cast<int>(std::lround(font * u
 // Time axis of a spacetime field: explicit ends, else first sample to max(now, last sample).
 void time_axis(const SpacetimeField& f, double time_s, double* t0, double* t1) {
   *t0 = !std::isnan(f.t_axis_min_s) ? f.t_axis_min_s : (f.times_s.empty() ? 0.0 : f.times_s.front());
-  double last = f.times_s.empty() ? time_s : std::max(time_s, f.times_s.back());
+  // time_s may be NaN (the whole-run image has no "now"): then the last sample ends the axis.
+  double last = f.times_s.empty() ? time_s : (std::isnan(time_s) ? f.times_s.back() : std::max(time_s, f.times_s.back()));
   *t1 = !std::isnan(f.t_axis_max_s) ? f.t_axis_max_s : last;
   if (!(*t1 > *t0)) *t1 = *t0 + 1.0;
 }
