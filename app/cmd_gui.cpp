@@ -8,7 +8,9 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <mutex>
+#include <sstream>
 #include <thread>
 
 #include "analysis/derived.h"
@@ -41,9 +43,48 @@ struct LiveFrame {
   gui::GuiReadout readout;
 };
 
+// --script "click:Open outlet;until:1.0;export:frame.png;quit": scripted interaction for tests and
+// demos. click:W presses a widget (Play, Pause, Step, Open outlet, Export PNG, ...); until:T waits
+// until the simulated time reaches T s; export:PATH writes the current frame as the Export button
+// does; quit closes the window. At the end one line reports the time and the discharge count.
+void run_script(gui::GuiWindow& window, gui::GuiControls& c, const std::string& script,
+                const std::function<gui::GuiReadout()>& readout) {
+  std::vector<std::string> steps;
+  std::stringstream ss(script);
+  for (std::string step; std::getline(ss, step, ';');)
+    if (!step.empty()) steps.push_back(step);
+  for (const std::string& step : steps) {
+    const auto colon = step.find(':');
+    const std::string verb = step.substr(0, colon), arg = colon == std::string::npos ? "" : step.substr(colon + 1);
+    if (verb == "click") {
+      window.script().click(arg);
+      while (window.script().busy() && window.frame()) {
+      }
+    } else if (verb == "until") {
+      const double t = std::stod(arg);
+      const auto start = std::chrono::steady_clock::now();
+      while (readout().time_s < t && window.frame())
+        if (std::chrono::steady_clock::now() - start > std::chrono::minutes(5)) throw std::runtime_error("--script: timed out at " + step);
+    } else if (verb == "export") {
+      std::string err;
+      if (!c.on_export_png(arg, &err)) throw std::runtime_error("--script: export " + arg + " failed: " + err);
+    } else if (verb == "quit") {
+      break;
+    } else {
+      throw std::runtime_error("--script: unknown step '" + step + "' (click:W, until:T, export:PATH, quit)");
+    }
+  }
+  const gui::GuiReadout r = readout();
+  std::printf("silo gui: t = %.3f s, outlet %s, discharged %lld, particles %lld\n", r.time_s, r.outlet_open ? "open" : "closed",
+              static_cast<long long>(r.discharged), static_cast<long long>(r.particles));
+  window.request_close();
+  window.frame();
+}
+
 }  // namespace
 
-int gui_command(const GlobalOptions& g, const std::string& scene_path, const std::vector<std::string>& sets) {
+int gui_command(const GlobalOptions& g, const std::string& scene_path, const std::vector<std::string>& sets,
+                const std::string& script) {
   std::string why;
   if (!gui::display_available(&why)) {
     std::fprintf(stderr, "silo gui: %s\n", why.c_str());
@@ -191,8 +232,15 @@ int gui_command(const GlobalOptions& g, const std::string& scene_path, const std
     return true;
   };
   {
-    gui::GuiWindow window(c, gui::GuiOptions{1280, 800, "silo: " + scene.name, true});
-    window.run();
+    gui::GuiWindow window(c, gui::GuiOptions{1280, 800, "silo: " + scene.name, script.empty()});
+    if (script.empty()) {
+      window.run();
+    } else {
+      run_script(window, c, script, [&] {
+        std::lock_guard lock(image_mutex);
+        return latest_readout;
+      });
+    }
   }
   {
     std::lock_guard l(cmd.m);

@@ -32,6 +32,7 @@ int run_command(const GlobalOptions& g, const RunOptions& o);
 int bench_command(const GlobalOptions& g, const BenchOptions& o);
 int analyze_command(const GlobalOptions& g, const std::string& file, bool json);
 int render_command(const GlobalOptions& g, const std::string& file, const std::string& out);
-int gui_command(const GlobalOptions& g, const std::string& scene, const std::vector<std::string>& sets);
+int gui_command(const GlobalOptions& g, const std::string& scene, const std::vector<std::string>& sets,
+                const std::string& script = "");
 
 }  // namespace silo::app

@@ -54,6 +54,8 @@ int main(int argc, char** argv) {
   auto* gui_cmd = cli.add_subcommand("gui", "explore a scene live in a window (needs a display)");
   gui_cmd->add_option("scene", gui_scene, "scene file (TOML); none = the built-in default");
   gui_cmd->add_option("--set", gui_sets, "override a scene key: --set key=value");
+  std::string gui_script;
+  gui_cmd->add_option("--script", gui_script, "scripted interaction, e.g. \"click:Open outlet;until:1.0;export:f.png;quit\"");
 
   CLI11_PARSE(cli, argc, argv);
   try {
@@ -68,7 +70,7 @@ int main(int argc, char** argv) {
     if (bench_cmd->parsed()) return bench_command(g, bench);
     if (analyze_cmd->parsed()) return analyze_command(g, file, json);
     if (render_cmd->parsed()) return render_command(g, file, out_dir);
-    if (gui_cmd->parsed()) return gui_command(g, gui_scene, gui_sets);
+    if (gui_cmd->parsed()) return gui_command(g, gui_scene, gui_sets, gui_script);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "silo: error: %s\n", e.what());
     return 2;

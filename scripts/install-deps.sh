@@ -10,7 +10,7 @@ packages=(
   libfftw3-dev                                           # spectra in analysis/
   libosmesa6-dev libvtk9-dev libpng-dev fonts-dejavu-core ffmpeg   # headless rendering and movies
   libimgui-dev libglfw3-dev xvfb xauth                   # the GUI and its test under a virtual display
-  lammps openmpi-bin                                     # the reference peer for bench/
+  lammps openmpi-bin jq python3                          # the reference peer and the scripts of bench/
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -52,3 +52,12 @@ if(TARGET silo)
   add_dependencies(test_app_cli silo)
   gtest_discover_tests(test_app_cli PROPERTIES LABELS app ENVIRONMENT "OMP_WAIT_POLICY=passive;DISPLAY=" DISCOVERY_TIMEOUT 30)
 endif()
+
+# silo gui itself under Xvfb, with a scripted interaction (open the outlet, run 1 s, export a frame).
+if(TARGET silo AND SILO_XVFB_RUN)
+  add_test(NAME app_gui_scripted_run
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_script_test.sh $<TARGET_FILE:silo>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/scenes/tiny.toml ${CMAKE_CURRENT_BINARY_DIR}/gui_export.png)
+  set_tests_properties(app_gui_scripted_run PROPERTIES LABELS app TIMEOUT 120
+                       ENVIRONMENT "OMP_WAIT_POLICY=passive;SILO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/gui-cache")
+endif()
