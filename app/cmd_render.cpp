@@ -6,6 +6,7 @@
 #include "analysis/derived.h"
 #include "app/commands.h"
 #include "app/output_dir.h"
+#include "app/render_output.h"
 #include "app/scene_file.h"
 #include "app/store/analysis_bridge.h"
 #include "app/store/store_reader.h"
@@ -22,20 +23,9 @@ int render_command(const GlobalOptions& g, const std::string& file, const std::s
   if (frames.empty()) throw std::runtime_error(file + ": holds no frames (/frames is empty; was output.store_frames off?)");
   const analysis::SpacetimeField field = store::to_field(reader.read_spacetime());
   OutputDir out(out_dir);
-  render::RenderOptions opt;
-  opt.width_px = scene.output.frame_width_px;
-  opt.height_px = scene.output.frame_height_px;
-  opt.png = scene.output.png;
-  opt.mp4 = scene.output.movie;
-  opt.fps = scene.output.movie_fps;
-  render::RunRenderSink sink(out.path(), opt);
-  const double vy = scene.render.vy_range_m_per_s > 0 ? scene.render.vy_range_m_per_s : render::default_vy_range_m_per_s(scene.sim);
-  render::FrameLabels labels;
-  labels.gravity_g = scene.sim.gravity_g;
-  labels.youngs_modulus_pa = scene.sim.youngs_modulus_pa;
-  labels.outlet_width_m = scene.sim.outlet_width_m;
-  labels.gamma = analysis::derived(scene.sim).gamma;
-  labels.title = scene.name;
+  render::RunRenderSink sink(out.path(), render_options(scene));
+  const double vy = vy_range_m_per_s(scene);
+  render::FrameLabels labels = scene_labels(scene);
   std::vector<render::FrontMark> marks;
   if (auto waves = reader.read_waves()) {
     for (const auto& f : waves->fronts)

@@ -5,6 +5,9 @@
 // 0.05 s) into a bounded blocking channel; the consumer thread feeds the tracker, the store and
 // the renderer. Movie mode loses no frame and keeps memory flat: the channel blocks when full.
 #include <nlohmann/json.hpp>
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -135,6 +138,9 @@ int run_command(const GlobalOptions& g, const RunOptions& o) {
   pipeline::Channel<Frame> channel(4, pipeline::ChannelMode::Blocking);
   std::exception_ptr consumer_error;
   std::thread consumer_thread([&] {
+    // Below the simulation threads in priority (and so the ffmpeg child it starts): on a machine whose
+    // cores the simulation fills, the drawing waits for them rather than stalling an OpenMP team.
+    setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);
     try {
       while (auto f = channel.pop()) consumer.consume(*f);
     } catch (...) {

@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
 #include "app/commands.h"
@@ -11,6 +12,9 @@
 using namespace silo::app;
 
 int main(int argc, char** argv) {
+  // llvmpipe draws with every core by default; the simulation needs them more. One rasteriser thread
+  // (unless the user chose otherwise) keeps movie-mode rendering from slowing the simulation.
+  setenv("LP_NUM_THREADS", "1", /*overwrite=*/0);
   CLI::App cli{"silo: an in-situ visualization laboratory for granular silo flow (DEM)"};
   cli.require_subcommand(1);
   GlobalOptions g;

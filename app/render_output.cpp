@@ -7,8 +7,7 @@
 
 namespace silo::app {
 
-RenderOutput::RenderOutput(const Scene& scene, OutputDir& out, std::vector<double> heights_m)
-    : scene_(scene), history_(std::move(heights_m)) {
+render::RenderOptions render_options(const Scene& scene) {
   render::RenderOptions opt;
   opt.width_px = scene.output.frame_width_px;
   opt.height_px = scene.output.frame_height_px;
@@ -19,18 +18,26 @@ RenderOutput::RenderOutput(const Scene& scene, OutputDir& out, std::vector<doubl
   opt.spacetime_height_px = std::max(360, scene.output.frame_height_px);
   if (scene.render.zoom_m.size() == 4)
     opt.zoom = render::WindowM{scene.render.zoom_m[0], scene.render.zoom_m[1], scene.render.zoom_m[2], scene.render.zoom_m[3]};
-  vy_range_ = scene.render.vy_range_m_per_s > 0 ? scene.render.vy_range_m_per_s : render::default_vy_range_m_per_s(scene.sim);
-  sink_ = std::make_unique<render::RunRenderSink>(out.path(), opt);
+  return opt;
 }
 
-render::FrameLabels RenderOutput::labels() const {
+double vy_range_m_per_s(const Scene& scene) {
+  return scene.render.vy_range_m_per_s > 0 ? scene.render.vy_range_m_per_s : render::default_vy_range_m_per_s(scene.sim);
+}
+
+render::FrameLabels scene_labels(const Scene& scene) {
   render::FrameLabels l;
-  l.gravity_g = scene_.sim.gravity_g;
-  l.youngs_modulus_pa = scene_.sim.youngs_modulus_pa;
-  l.outlet_width_m = scene_.sim.outlet_width_m;
-  l.gamma = analysis::derived(scene_.sim).gamma;
-  l.title = scene_.name;
+  l.gravity_g = scene.sim.gravity_g;
+  l.youngs_modulus_pa = scene.sim.youngs_modulus_pa;
+  l.outlet_width_m = scene.sim.outlet_width_m;
+  l.gamma = analysis::derived(scene.sim).gamma;
+  l.title = scene.name;
   return l;
+}
+
+RenderOutput::RenderOutput(const Scene& scene, OutputDir& out, std::vector<double> heights_m)
+    : scene_(scene), history_(std::move(heights_m)), vy_range_(vy_range_m_per_s(scene)) {
+  sink_ = std::make_unique<render::RunRenderSink>(out.path(), render_options(scene));
 }
 
 void RenderOutput::consume(const Frame& f, const analysis::WaveTracker& tracker) {
@@ -47,7 +54,7 @@ void RenderOutput::consume(const Frame& f, const analysis::WaveTracker& tracker)
   in.spacetime.vmax_m_per_s = vy_range_;
   in.spacetime.t_axis_min_s = 0.0;
   in.spacetime.t_axis_max_s = scene_.sim.drain_time_s;
-  in.labels = labels();
+  in.labels = scene_labels(scene_);
   // The live fronts and their current speeds (the global estimate is for the summary).
   double sum_w = 0, sum = 0;
   for (const auto& lf : tracker.live_fronts()) {
@@ -72,7 +79,7 @@ void RenderOutput::finish(const analysis::WaveReport& report) {
   field.vy_m_per_s = history_.vy_m_per_s();
   field.vmin_m_per_s = -vy_range_;
   field.vmax_m_per_s = vy_range_;
-  render::FrameLabels l = labels();
+  render::FrameLabels l = scene_labels(scene_);
   render::set_wave_labels(report, &l);
   sink_->finish(field, render::to_front_marks(report), l);
 }

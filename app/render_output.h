@@ -10,6 +10,11 @@
 
 namespace silo::app {
 
+// The renderer's settings, colour range and labels for a scene (shared by `silo run` and `silo render`).
+render::RenderOptions render_options(const Scene& scene);
+double vy_range_m_per_s(const Scene& scene);
+render::FrameLabels scene_labels(const Scene& scene);
+
 class RenderOutput : public FrameSink {
  public:
   RenderOutput(const Scene& scene, OutputDir& out, std::vector<double> heights_m);
@@ -26,7 +31,6 @@ class RenderOutput : public FrameSink {
   std::unique_ptr<render::RunRenderSink> sink_;
   SpacetimeHistory history_;
   double vy_range_ = 1.0;
-  render::FrameLabels labels() const;
 };
 
 }  // namespace silo::app

@@ -11,7 +11,7 @@ namespace silo::app {
 struct OutputConfig {
   double sample_interval_s = 0.0;        // output.sample_interval_s (spacetime columns; 0 = from c0)
   double bin_height_m = 1.0;             // output.bin_height_m (spacetime height bins)
-  double frame_interval_s = 0.05;        // output.frame_interval_s (frames for PNG/MP4/store; 0 = none)
+  double frame_interval_s = 0.1;         // output.frame_interval_s (frames for PNG/MP4/store; 0 = none)
   std::vector<double> frame_times_s;     // output.frame_times_s (extra frames at these simulated times)
   bool png = true;                       // output.png
   bool movie = true;                     // output.movie (H.264 MP4 through ffmpeg)

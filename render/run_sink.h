@@ -25,6 +25,7 @@ struct RenderOptions {
   bool mp4 = true;                   // write movie.mp4
   double fps = 30.0;                 // movie frame rate
   int crf = 20;                      // x264 quality
+  int encoder_threads = 1;           // x264 threads (1: the encoder stays off the simulation's cores; 0 = ffmpeg's choice)
   std::optional<WindowM> zoom;       // silo window (unset = the filled column)
   int spacetime_width_px = 1920;     // whole-run spacetime image size
   int spacetime_height_px = 1080;
