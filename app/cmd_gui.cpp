@@ -5,6 +5,7 @@
 // (so no column is ever lost), and offers a Frame to a Latest channel: the newest frame wins and
 // the simulation never waits for drawing. The render thread draws frames offscreen (OSMesa) into
 // an image that the window thread shows. GUI callbacks only queue commands for the simulation thread.
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -99,7 +100,9 @@ int gui_command(const GlobalOptions& g, const std::string& scene_path, const std
   Commands cmd;
   std::atomic<bool> done{false};
   const int w = 960, h = 720;
-  double vy_range = scene.render.vy_range_m_per_s > 0 ? scene.render.vy_range_m_per_s : render::default_vy_range_m_per_s(scene.sim);
+  // Set by the window thread, read by the simulation thread.
+  std::atomic<double> vy_range{scene.render.vy_range_m_per_s > 0 ? scene.render.vy_range_m_per_s : render::default_vy_range_m_per_s(scene.sim)};
+  std::atomic<double> zoom{1.0}, zoom_centre{0.5};
   std::mutex image_mutex;
   render::RgbImage latest_image;
   bool image_new = false;
@@ -155,13 +158,23 @@ int gui_command(const GlobalOptions& g, const std::string& scene_path, const std
         LiveFrame f;
         f.input = render::make_frame_input(e.snapshot(), scene.sim);
         f.input.time_s = e.time_s();
-        f.input.vy_min_m_per_s = -vy_range;
-        f.input.vy_max_m_per_s = vy_range;
+        const double range = vy_range.load();
+        f.input.vy_min_m_per_s = -range;
+        f.input.vy_max_m_per_s = range;
+        if (zoom.load() > 1.0) {
+          // A window of 1/zoom of the filled height, centred at the chosen fraction of it, full width.
+          double top = 0;
+          for (double y : f.input.y_m) top = std::max(top, y);
+          const double h = (top + scene.sim.radius_m()) / zoom.load();
+          const double yc = zoom_centre.load() * (top + scene.sim.radius_m());
+          const double y0 = std::max(0.0, yc - 0.5 * h);
+          f.input.zoom = render::WindowM{0.0, y0, scene.sim.width_m, y0 + h};
+        }
         f.input.spacetime.times_s = history.times_s();
         f.input.spacetime.heights_m = history.heights_m();
         f.input.spacetime.vy_m_per_s = history.vy_m_per_s();
-        f.input.spacetime.vmin_m_per_s = -0.5 * vy_range;
-        f.input.spacetime.vmax_m_per_s = 0.5 * vy_range;
+        f.input.spacetime.vmin_m_per_s = -range;
+        f.input.spacetime.vmax_m_per_s = range;
         for (const auto& lf : tracker.live_fronts()) f.input.fronts.push_back(render::to_front_mark(lf));
         f.input.labels.gravity_g = e.config().gravity_g;
         f.input.labels.youngs_modulus_pa = e.config().youngs_modulus_pa;
@@ -209,8 +222,8 @@ int gui_command(const GlobalOptions& g, const std::string& scene_path, const std
   gui::GuiControls c;
   c.initial.gravity_g = scene.sim.gravity_g;
   c.initial.youngs_modulus_pa = scene.sim.youngs_modulus_pa;
-  c.initial.vy_min_m_per_s = -vy_range;
-  c.initial.vy_max_m_per_s = vy_range;
+  c.initial.vy_min_m_per_s = -vy_range.load();
+  c.initial.vy_max_m_per_s = vy_range.load();
   c.on_play = [&] { std::lock_guard l(cmd.m); cmd.running = true; };
   c.on_pause = [&] { std::lock_guard l(cmd.m); cmd.running = false; };
   c.on_step = [&] { std::lock_guard l(cmd.m); cmd.step_once = true; };
@@ -218,6 +231,10 @@ int gui_command(const GlobalOptions& g, const std::string& scene_path, const std
   c.on_gravity_g = [&](double v) { std::lock_guard l(cmd.m); cmd.gravity_g = v; };
   c.on_youngs_modulus_pa = [&](double v) { std::lock_guard l(cmd.m); cmd.modulus_pa = v; };
   c.on_color_range = [&](double lo, double hi) { vy_range = std::max(std::fabs(lo), std::fabs(hi)); };
+  c.on_zoom = [&](double z, double centre) {
+    zoom = std::max(1.0, z);
+    zoom_centre = std::clamp(centre, 0.0, 1.0);
+  };
   c.on_export_png = [&](const std::string& path, std::string* err) {
     std::lock_guard lock(image_mutex);
     return render::write_png(path, latest_image, err);

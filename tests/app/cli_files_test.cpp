@@ -130,3 +130,22 @@ TEST(CliFiles, CorruptAndForeignFilesAreRefusedClearly) {
 }
 
 }  // namespace
+
+namespace {
+
+// silo run --resume: a run of 2n steps and a run of n steps resumed for n more end in the same state
+// hash (the checkpoint holds positions, velocities, spins, contact histories, exits, step and time).
+TEST(CliFiles, ResumeGivesTheStateOfTheUninterruptedRun) {
+  const std::string full = fresh_dir("cli-resume-full"), half = fresh_dir("cli-resume-half");
+  ASSERT_EQ(run_silo("run " + tiny() + " --quiet --no-render --out " + full).code, 0);
+  ASSERT_EQ(run_silo("run " + tiny() + " --quiet --no-render --out " + half + " --set drain=0.4").code, 0);
+  const Result r = run_silo("run --resume " + half + "/run.h5 --quiet --no-render --set drain=0.8");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto a = read_json(full + "/summary.json"), b = read_json(half + "/summary.json");
+  EXPECT_EQ(b["resumed_from_step"], 4000);
+  EXPECT_EQ(a["steps"], b["steps"]);
+  EXPECT_EQ(a["state_hash"], b["state_hash"]);
+  EXPECT_EQ(a["particles_discharged"], b["particles_discharged"]);
+}
+
+}  // namespace
