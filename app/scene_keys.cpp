@@ -1,6 +1,7 @@
 #include "app/scene_keys.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -49,11 +50,11 @@ bool parse_bool(const std::string& text) {
   throw std::invalid_argument("expected true or false, got \"" + t + "\"");
 }
 
+// The shortest text that reads back as the same double (0.66, not 0.66000000000000003).
 std::string real_text(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  std::string r = s.str();
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  std::string r(buf, res.ptr);
   if (r.find_first_of(".eEn") == std::string::npos) r += ".0";  // TOML float
   return r;
 }
