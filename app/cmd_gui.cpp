@@ -175,7 +175,8 @@ int gui_command(const GlobalOptions& g, const std::string& scene_path, const std
         f.input.spacetime.vy_m_per_s = history.vy_m_per_s();
         f.input.spacetime.vmin_m_per_s = -range;
         f.input.spacetime.vmax_m_per_s = range;
-        for (const auto& lf : tracker.live_fronts()) f.input.fronts.push_back(render::to_front_mark(lf));
+        const std::vector<analysis::LiveFront> live = tracker.live_fronts();
+        for (const auto& lf : live) f.input.fronts.push_back(render::to_front_mark(lf));
         f.input.labels.gravity_g = e.config().gravity_g;
         f.input.labels.youngs_modulus_pa = e.config().youngs_modulus_pa;
         f.input.labels.outlet_width_m = scene.sim.outlet_width_m;
@@ -190,12 +191,7 @@ int gui_command(const GlobalOptions& g, const std::string& scene_path, const std
         r.outlet_open = e.outlet_open();
         r.phase = e.outlet_open() ? "draining" : "settled, plug in";
         r.particle_steps_per_s = rate;
-        int n_fronts = 0;
-        for (const auto& lf : tracker.live_fronts()) {
-          (void)lf;
-          ++n_fronts;
-        }
-        r.fronts = n_fronts;
+        r.fronts = static_cast<int>(live.size());
         r.message = message;
         frames.push(std::move(f));
       }
