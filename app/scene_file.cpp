@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "app/scene_keys.h"
+#include "sim/time_step.h"
 #include "sim/validate.h"
 
 namespace silo::app {
@@ -140,6 +141,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     s = parse_scene_text(buf.str(), path);
   }
   for (const auto& o : overrides) apply_override(s, o);
+  sim::apply_time_step_rule(s.sim);
   validate_scene(s);
   return s;
 }

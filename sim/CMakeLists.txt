@@ -8,6 +8,7 @@ add_library(silo_sim STATIC
   checkpoint_io.cpp
   protocol.cpp
   validate.cpp
+  time_step.cpp
 )
 target_include_directories(silo_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(silo_sim PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen)

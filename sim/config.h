@@ -11,6 +11,7 @@ inline constexpr double kEarthGravity = 9.8;  // g in m/s^2, as in the paper
 enum class InitMethod { Random, Lattice };           // protocol.init = "random" | "lattice"
 enum class Dimension { Quasi2D, Strict2D };          // model.dimension = "quasi2d" | "2d"
 enum class Precision { Double, Mixed };              // model.precision = "double" | "mixed"
+enum class TimeStepRule { Fixed, Contact };         // time.dt_rule = "fixed" | "contact" (sim/time_step.h)
 
 struct SimConfig {
   // particles.*
@@ -29,7 +30,9 @@ struct SimConfig {
   // gravity.*
   double gravity_g = 1.0;                  // gravity.g  (multiples of g = 9.8 m/s^2)
   // time.*
-  double dt_s = 1e-4;                      // time.dt_s
+  double dt_s = 1e-4;                      // time.dt_s (with dt_rule = contact: set from the rule)
+  TimeStepRule dt_rule = TimeStepRule::Fixed;  // time.dt_rule
+  double dt_contact_fraction = 0.02;       // time.dt_contact_fraction (dt = fraction * Hertz collision time)
   // neighbours.*
   double skin_m = 0.2;                     // neighbours.skin_m (Verlet skin)
   int sort_every_rebuilds = 20;            // neighbours.sort_every (spatial re-sort period, 0 = never)
