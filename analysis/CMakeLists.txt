@@ -4,10 +4,13 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_library(silo_analysis STATIC
   anomaly.cpp
+  baseline.cpp
   derived.cpp
   discharge.cpp
   fits.cpp
+  flow_mask.cpp
   front_statistics.cpp
+  global_field.cpp
   json.cpp
   lag_correlation.cpp
   packing.cpp

@@ -38,9 +38,10 @@ LagCorrelation::LagCorrelation(std::size_t n_bins, int groups, int max_lag) : ma
   n_ = c_;
 }
 
-void LagCorrelation::add(const ColumnRing& ring) {
+void LagCorrelation::add(const ColumnRing& ring, const ColumnRing& weight) {
   const std::int64_t k = ring.size() - 1;
   const double* cur = ring.column(k);
+  const double* wcur = weight.column(k);
   const int nb = static_cast<int>(n_bins_);
   for (std::size_t g = 0; g < group_lo_.size(); ++g) {
     for (std::size_t d = 0; d < deltas_.size(); ++d) {
@@ -52,18 +53,20 @@ void LagCorrelation::add(const ColumnRing& ring) {
       // ℓ ≥ 0: the newest column is the later one, z(k − ℓ, j) z(k, j + Δ).
       for (int l = 0; l <= max_lag_ && k - l >= 0; ++l) {
         const double* past = ring.column(k - l);
-        double s = 0;
-        for (int j = lo; j < hi; ++j) s += past[j] * cur[j + delta];
+        const double* wpast = weight.column(k - l);
+        double s = 0, np = 0;
+        for (int j = lo; j < hi; ++j) s += past[j] * cur[j + delta], np += wpast[j] * wcur[j + delta];
         c[l + kNeg] += s;
-        n[l + kNeg] += hi - lo;
+        n[l + kNeg] += np;
       }
       // ℓ = −m < 0: the newest column is the earlier one at the upper bin, z(k, j) z(k − m, j + Δ).
       for (int m = 1; m <= kNeg && k - m >= 0; ++m) {
         const double* past = ring.column(k - m);
-        double s = 0;
-        for (int j = lo; j < hi; ++j) s += cur[j] * past[j + delta];
+        const double* wpast = weight.column(k - m);
+        double s = 0, np = 0;
+        for (int j = lo; j < hi; ++j) s += cur[j] * past[j + delta], np += wcur[j] * wpast[j + delta];
         c[kNeg - m] += s;
-        n[kNeg - m] += hi - lo;
+        n[kNeg - m] += np;
       }
     }
   }

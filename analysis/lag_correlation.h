@@ -1,7 +1,8 @@
 // Global speed estimator 2: the time lag of the cross-correlation between heights.
 //
 // For height separations Δ ∈ {1, 2, 4, 8, 16, 32} bins and lags ℓ ∈ [−2, L] samples it accumulates
-//   C_g(Δ, ℓ) = Σ_t Σ_{j ∈ group g} z(t, j) z(t + ℓ, j + Δ)      (and the number of products),
+//   C_g(Δ, ℓ) = Σ_t Σ_{j ∈ group g} z(t, j) z(t + ℓ, j + Δ)      (and the number of products of two
+// analysed bins, Σ ω(t, j) ω(t + ℓ, j + Δ), where ω is the 0/1 flow mask and a masked z is 0),
 // column by column, for a few height groups g. A front rising at u bins per sample correlates bins Δ
 // apart at the lag ℓ = Δ/u. The lag is found at the smallest separation first (the earliest local
 // maximum reaching half the highest correlation, which is unambiguous against the period of a train),
@@ -26,8 +27,9 @@ class LagCorrelation {
   LagCorrelation(std::size_t n_bins, int groups, int max_lag);
   // Columns of history it reads back.
   std::size_t history_needed() const { return static_cast<std::size_t>(max_lag_) + 3; }
-  // Accumulates the products that the newest column of ring completes.
-  void add(const ColumnRing& ring);
+  // Accumulates the products that the newest column of ring completes; weight holds the 0/1 masks
+  // (flow_mask.h), and only pairs of analysed bins are counted.
+  void add(const ColumnRing& ring, const ColumnRing& weight);
   // Speed in bins per sample (unresolved if no significant upward lag is found, or if it is slower
   // than u_floor).
   Measured estimate_bins_per_sample(double u_floor = 0) const;

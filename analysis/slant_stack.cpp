@@ -25,10 +25,11 @@ SlantStack::SlantStack(std::size_t n_bins, int block_bins, double u_min, double 
   if (rest >= block_ / 2 && static_cast<int>(n_bins) >= block_) block_j0_.push_back(static_cast<int>(n_bins) - block_);
   sum_.assign(block_j0_.size(), std::vector<double>(u_.size(), 0.0));
   s_.assign(block_j0_.size(), 0.0);
+  var_.assign(block_j0_.size(), 0.0);
   count_.assign(u_.size(), 0);
 }
 
-void SlantStack::add(const ColumnRing& ring) {
+void SlantStack::add(const ColumnRing& ring, const ColumnRing& weight) {
   const std::int64_t newest = ring.size() - 1;
   for (std::size_t i = 0; i < u_.size(); ++i) {
     const std::int64_t k0 = newest - len_[i];
@@ -38,24 +39,30 @@ void SlantStack::add(const ColumnRing& ring) {
     const double inv_u = 1.0 / u_[i];
     const std::size_t nblk = block_j0_.size();
     std::fill(s_.begin(), s_.end(), 0.0);
-    double var = 0;
+    std::fill(var_.begin(), var_.end(), 0.0);
     for (int m = 0; m < block_; ++m) {
       const double x = m * inv_u;
       const auto kf = static_cast<std::int64_t>(x);
       const double w = x - static_cast<double>(kf);
       const std::int64_t k = k0 + kf;
+      const bool two = w > 0 && k + 1 <= newest;
       const double* lo = ring.column(k);
-      const double* hi = (w > 0 && k + 1 <= newest) ? ring.column(k + 1) : lo;
+      const double* hi = two ? ring.column(k + 1) : lo;
+      const double* wlo = weight.column(k);
+      const double* whi = two ? weight.column(k + 1) : wlo;
+      // Noise expectation of point m: (1−w)² ω_lo + w² ω_hi, with ω = 1 for an analysed bin, 0 for a
+      // masked one (whose z is 0 in the ring).
+      const double a2 = (1 - w) * (1 - w), b2 = w * w;
       for (std::size_t b = 0; b < nblk; ++b) {
         const int j = block_j0_[b] + m;
         s_[b] += (1 - w) * lo[j] + w * hi[j];
+        var_[b] += a2 * wlo[j] + b2 * whi[j];
       }
-      var += (1 - w) * (1 - w) + w * w;
     }
     double line_sum = 0;
     for (std::size_t b = 0; b < nblk; ++b) {
-      sum_[b][i] += s_[b] * s_[b] - var;
-      line_sum += s_[b] * s_[b] - var;
+      sum_[b][i] += s_[b] * s_[b] - var_[b];
+      line_sum += s_[b] * s_[b] - var_[b];
     }
     ++count_[i];
     // Time block of this start column (merge neighbours pairwise beyond kMaxTimeBlocks).

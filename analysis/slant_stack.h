@@ -5,7 +5,8 @@
 // k0 + m/u is summed with linear interpolation in time:
 //   s = Σ_m z(k0 + m/u, j0 + m)      (w_m the interpolation weight of point m),
 // and the excess energy s² − Σ_m [(1−w_m)² + w_m²] (s² minus its expectation for unit white noise, which
-// depends on how the line falls between columns) is accumulated per block and speed. Dividing s by its
+// depends on how the line falls between columns, counting only analysed points: a masked point is 0
+// and adds no noise) is accumulated per block and speed. Dividing s by its
 // noise level instead would boost the coherent part unequally and bias the peak towards (or away from)
 // speeds at which the line meets whole columns (u = 1, 1/2, 2, …). A line is finished, and summed, once
 // the column k0 + (B−1)/u has arrived, so the transform builds up column by column in bounded memory.
@@ -32,8 +33,9 @@ class SlantStack {
   SlantStack(std::size_t n_bins, int block_bins, double u_min, double u_max, double ratio);
   // Columns of history the stack reads back.
   std::size_t history_needed() const { return max_len_ + 2; }
-  // Accumulates the lines that the newest column of ring completes.
-  void add(const ColumnRing& ring);
+  // Accumulates the lines that the newest column of ring completes; weight holds each point's 0/1
+  // mask (flow_mask.h), which sets the noise expectation of the line.
+  void add(const ColumnRing& ring, const ColumnRing& weight);
   // Peak speed in bins per sample among trial speeds ≥ u_floor (unresolved if there is no interior,
   // significant peak).
   Measured estimate_bins_per_sample(double u_floor = 0) const;
@@ -56,6 +58,7 @@ class SlantStack {
   std::vector<std::vector<double>> sum_;  // [block][speed] Σ (s² − noise)
   std::vector<std::int64_t> count_;       // [speed] lines summed per block
   std::vector<double> s_;                 // scratch: one line sum per block
+  std::vector<double> var_;               // scratch: its noise expectation per block
   std::int64_t tblock_len_ = 32;          // start columns per time block
   std::vector<std::vector<double>> tsum_;          // [time block][speed] Σ over height blocks
   std::vector<std::vector<std::int64_t>> tcount_;  // [time block][speed] lines

@@ -132,6 +132,17 @@ struct TrackerConfig {
   int max_lag_samples = 128;               // longest lag of the cross-correlation
   int height_groups = 4;                   // height groups for the lag estimator's error
   int fft_size = 1024;                     // Welch segment length (samples) of the spectrum
+  // What the global estimators read (global_field.h). The defaults read the tracker's own anomaly
+  // (synthetic fields); app/sampling.h switches all of this on for real runs, where the flowing zone's
+  // speckle, its slowly rising edge and the whole packing ringing at once swamp the fronts.
+  int detrend_half_window_samples = 0;     // D of the centred running-median baseline (0 = off)
+  double flow_mask_speed_m_per_s = 0;      // bins with baseline vy below −this are masked (0 = off)
+  int flow_mask_margin_bins = 2;           // masked bins are widened by this many bins up and down
+  int flow_mask_hold_samples = 32;         // a bin stays masked this many columns after it stops flowing
+  bool remove_block_mean = false;          // subtract each stack block's mean (the simultaneous part)
+  // Find the fronts in that same field instead of the tracker's own anomaly (live fronts then lag by
+  // detrend_half_window_samples columns).
+  bool track_global_field = false;
   // Frequency.
   int min_fronts_for_frequency = 3;        // passages needed for a passage frequency
   // Optional hint, e.g. the scene's c0 = sqrt(E/ρ): only used to warn when it exceeds the trackable speed.

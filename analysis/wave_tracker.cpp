@@ -33,7 +33,8 @@ WaveTracker::WaveTracker(std::vector<double> heights_m, TrackerConfig config)
       heights_m_(std::move(heights_m)),
       bin_m_(heights_m_.size() >= 2 ? (heights_m_.back() - heights_m_.front()) / (heights_m_.size() - 1) : 1.0),
       anomaly_(heights_m_.size(), cfg_.mean_time_constant_samples, cfg_.scale_floor_fraction),
-      linker_(cfg_, bin_m_) {
+      linker_(cfg_, bin_m_),
+      global_(heights_m_.size(), cfg_) {
   if (heights_m_.size() < 8 || !(bin_m_ > 0)) throw std::invalid_argument("WaveTracker: need at least 8 increasing height bins");
   const std::size_t nb = heights_m_.size();
   stack_ = std::make_unique<SlantStack>(nb, cfg_.stack_bins, cfg_.min_bins_per_sample, cfg_.max_bins_per_sample,
@@ -43,6 +44,7 @@ WaveTracker::WaveTracker(std::vector<double> heights_m, TrackerConfig config)
   const std::size_t history =
       std::max({stack_->history_needed(), lag_->history_needed(), spectrum_->history_needed()}) + 1;
   ring_ = std::make_unique<ColumnRing>(history, nb);
+  weight_ring_ = std::make_unique<ColumnRing>(history, nb);
 }
 
 void WaveTracker::add_column(const Column& column) { add_column(column.time_s, column.vy_m_per_s); }
@@ -55,23 +57,33 @@ void WaveTracker::add_column(double time_s, std::span<const double> vy) {
   vy_.assign(vy.begin(), vy.end());
   anomaly_.update(vy_, a_, z_);
   if (columns_ <= cfg_.warmup_samples) std::fill(z_.begin(), z_.end(), 0.0);
+  if (!cfg_.track_global_field) track(time_s, z_, a_);
+  // Global estimators: their column z_c (clipped, masked; global_field.h), once it is ready.
+  pending_times_.push_back(time_s);
+  if (!global_.push(vy_, a_, z_, zc_, weight_)) return;
+  const double column_time_s = pending_times_.front();
+  pending_times_.pop_front();
+  // With track_global_field the fronts are found in the same (delayed) field the estimators read.
+  if (cfg_.track_global_field) track(column_time_s, zc_, global_.residual_m_per_s());
+  ring_->push(zc_);
+  weight_ring_->push(weight_);
+  stack_->add(*ring_, *weight_ring_);
+  lag_->add(*ring_, *weight_ring_);
+  spectrum_->add(*ring_);
+}
+
+void WaveTracker::track(double time_s, const std::vector<double>& z, const std::vector<double>& a) {
   // Fronts: ridges of both polarities, linked into tracks.
+  ++tracked_columns_;
   const RidgeParams rp{cfg_.threshold, cfg_.prominence_bins, cfg_.suppression_bins, cfg_.smooth_bins};
   const double h0 = heights_m_.front();
   std::vector<Ridge> pos, neg;
-  if (columns_ > cfg_.warmup_samples) {
-    pos = detect_ridges(z_, a_, +1, h0, bin_m_, rp);
-    neg = detect_ridges(z_, a_, -1, h0, bin_m_, rp);
+  if (tracked_columns_ > cfg_.warmup_samples) {
+    pos = detect_ridges(z, a, +1, h0, bin_m_, rp);
+    neg = detect_ridges(z, a, -1, h0, bin_m_, rp);
   }
   detections_ += static_cast<std::int64_t>(pos.size() + neg.size());
   linker_.add(time_s, pos, neg);
-  // Global estimators read the normalised column, clipped at ±8 so that single outliers cannot dominate.
-  std::vector<double> zc(z_);
-  for (double& v : zc) v = std::clamp(v, -8.0, 8.0);
-  ring_->push(zc);
-  stack_->add(*ring_);
-  lag_->add(*ring_);
-  spectrum_->add(*ring_);
 }
 
 std::vector<LiveFront> WaveTracker::live_fronts() const { return linker_.live_fronts(); }

@@ -4,19 +4,22 @@
 // Per column: the normalised anomaly (anomaly.h) → ridges of each polarity (ridges.h) → linked into
 // tracks and confirmed fronts (track_linker.h); the normalised column also feeds, through a bounded
 // ring of recent columns, the slant stack (slant_stack.h), the lag correlation (lag_correlation.h)
-// and the Welch spectrum (welch_spectrum.h). Memory is bounded by the ring (a few thousand columns)
+// and the Welch spectrum (welch_spectrum.h); what those read is built by global_field.h (on real runs:
+// detrended, outside the flowing zone, delayed by a few columns; the 0/1 mask rides in a second ring). Memory is bounded by the ring (a few thousand columns)
 // plus the confirmed fronts. Everything is causal and deterministic, so analyze_spacetime() on a
 // stored field gives exactly what the live tracker reported after its last column.
 //
 // The sample interval is taken as the median of the intervals seen (the first 4096); the global
 // estimators assume nominally uniform sampling.
 #pragma once
+#include <deque>
 #include <memory>
 #include <span>
 #include <vector>
 
 #include "analysis/anomaly.h"
 #include "analysis/column_ring.h"
+#include "analysis/global_field.h"
 #include "analysis/lag_correlation.h"
 #include "analysis/slant_stack.h"
 #include "analysis/spacetime.h"
@@ -48,6 +51,7 @@ class WaveTracker {
 
  private:
   double sample_interval() const;
+  void track(double time_s, const std::vector<double>& z, const std::vector<double>& a);
   TrackerConfig cfg_;
   std::vector<double> heights_m_;
   double bin_m_;
@@ -56,11 +60,13 @@ class WaveTracker {
   std::unique_ptr<SlantStack> stack_;
   std::unique_ptr<LagCorrelation> lag_;
   std::unique_ptr<WelchSpectrum> spectrum_;
-  std::unique_ptr<ColumnRing> ring_;
-  std::vector<double> a_, z_, vy_;
+  std::unique_ptr<ColumnRing> ring_, weight_ring_;
+  GlobalField global_;
+  std::vector<double> a_, z_, vy_, zc_, weight_;
   std::vector<double> intervals_;
   double last_time_ = 0;
-  std::int64_t columns_ = 0, detections_ = 0;
+  std::deque<double> pending_times_;   // times of the columns the global field still holds back
+  std::int64_t columns_ = 0, tracked_columns_ = 0, detections_ = 0;
 };
 
 // Feeds every row of the field through a WaveTracker and returns its report (what `silo analyze` calls).

@@ -61,3 +61,13 @@ if(TARGET silo AND SILO_XVFB_RUN)
   set_tests_properties(app_gui_scripted_run PROPERTIES LABELS app TIMEOUT 120
                        ENVIRONMENT "OMP_WAIT_POLICY=passive;SILO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/gui-cache")
 endif()
+
+# Issue 3 end to end (analysis lead's): a small real run whose fronts and two speed estimators are checked
+# (tests/app/waves_e2e_test.cpp; ~15 s with settling, ~6 s from the cached packing).
+if(TARGET silo)
+  add_executable(test_app_waves_e2e waves_e2e_test.cpp)
+  target_link_libraries(test_app_waves_e2e PRIVATE silo_analysis GTest::gtest_main)  # for nlohmann-json
+  target_compile_definitions(test_app_waves_e2e PRIVATE SILO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SILO_BINARY="$<TARGET_FILE:silo>")
+  add_dependencies(test_app_waves_e2e silo)
+  gtest_discover_tests(test_app_waves_e2e PROPERTIES LABELS "app;e2e" ENVIRONMENT "OMP_WAIT_POLICY=passive;DISPLAY=" DISCOVERY_TIMEOUT 30)
+endif()
