@@ -68,6 +68,7 @@ struct ContactInput {
   double delta;             // overlap, > 0
   double vrx, vry, vrz;     // v_i - v_j (or v_i - v_wall)
   double wrx, wry, wrz;     // R_i w_i + R_j w_j (or R_i w_i for a wall)
+  double hx = 0, hy = 0, hz = 0;  // tangential history xi before the step, m
 };
 
 // Result: force on i (j gets the opposite) and n x F_t, from which each torque follows:
@@ -76,11 +77,13 @@ struct ContactOutput {
   double fx, fy, fz;
   double cx, cy, cz;        // n x F_t
   double fn;                // signed normal force magnitude F_n (elastic + damping)
+  double hx, hy, hz;        // tangential history xi after the step, m
 };
 
-// One Hertz-Mindlin contact step. `h` is the tangential history xi (3 components), updated in place.
-[[gnu::always_inline]] inline ContactOutput hertz_mindlin(const ContactConstants& k, const ContactInput& c, double dt,
-                                                          double* h) {
+// One Hertz-Mindlin contact step; the tangential history xi goes in with the input (c.h*) and
+// comes out with the result (out.h*). Values in and out, no pointers: loops over many contacts
+// (`omp simd`) then keep everything in vector registers.
+[[gnu::always_inline]] inline ContactOutput hertz_mindlin(const ContactConstants& k, const ContactInput& c, double dt) {
   // a = sqrt(R* delta);  normal elastic F_ne = k_n a delta with k_n = (4/3) E*
   const double s = std::sqrt(c.delta);
   const double kna = k.kn_sqrt_reff * s;
@@ -95,49 +98,44 @@ struct ContactOutput {
   const double vty = c.vry - vn * c.ny - (c.wrz * c.nx - c.wrx * c.nz);
   const double vtz = c.vrz - vn * c.nz - (c.wrx * c.ny - c.wry * c.nx);
 
-  // 1. rotate xi into the current tangent plane, keeping its length
-  double hx = h[0], hy = h[1], hz = h[2];
-  const double hn = hx * c.nx + hy * c.ny + hz * c.nz;
-  if (hn != 0.0) {
-    const double len2 = hx * hx + hy * hy + hz * hz;
-    hx -= hn * c.nx;
-    hy -= hn * c.ny;
-    hz -= hn * c.nz;
-    const double plen2 = hx * hx + hy * hy + hz * hz;
-    const double scale = plen2 > 0.0 ? std::sqrt(len2 / plen2) : 0.0;
-    hx *= scale;
-    hy *= scale;
-    hz *= scale;
-  }
+  // Written without branches (each "if" below is a select), so that loops over many contacts
+  // vectorise; a lane that does not take a branch computes it anyway and discards the result.
+  // 1. if xi . n != 0: rotate xi into the current tangent plane, keeping its length
+  //    (xi' = xi - (xi . n) n, scaled by |xi| / |xi'|; zero when xi' = 0)
+  const double hx0 = c.hx, hy0 = c.hy, hz0 = c.hz;
+  const double hn = hx0 * c.nx + hy0 * c.ny + hz0 * c.nz;
+  const double len2 = hx0 * hx0 + hy0 * hy0 + hz0 * hz0;
+  const double px = hx0 - hn * c.nx, py = hy0 - hn * c.ny, pz = hz0 - hn * c.nz;
+  const double plen2 = px * px + py * py + pz * pz;
+  const double rscale = plen2 > 0.0 ? std::sqrt(len2 / plen2) : 0.0;
+  const bool rotate = hn != 0.0;
   // 2. xi += v_t dt
-  hx += vtx * dt;
-  hy += vty * dt;
-  hz += vtz * dt;
+  double hx = (rotate ? px * rscale : hx0) + vtx * dt;
+  double hy = (rotate ? py * rscale : hy0) + vty * dt;
+  double hz = (rotate ? pz * rscale : hz0) + vtz * dt;
   // 3. F_t = -k_t xi - eta_t v_t,  k_t = 8 G* a,  eta_t = 1.0 * eta_n
   const double kt = k.kt_sqrt_reff * s;
   const double eta_t = eta_n;
   double ftx = -kt * hx - eta_t * vtx;
   double fty = -kt * hy - eta_t * vty;
   double ftz = -kt * hz - eta_t * vtz;
-  // 4. Coulomb: if |F_t| > mu |F_n|: xi = -(F_scrit F_t/|F_t| + eta_t v_t)/k_t, F_t scaled to F_scrit
+  // 4. Coulomb: if |F_t| > mu |F_n|: F_t scaled to F_scrit = mu |F_n|, xi = -(F_t + eta_t v_t)/k_t
   const double fscrit = k.friction * std::fabs(fn);
   const double ft2 = ftx * ftx + fty * fty + ftz * ftz;
-  if (ft2 > fscrit * fscrit) {
-    const double ft = std::sqrt(ft2);
-    const double sc = fscrit / ft;
-    ftx *= sc;
-    fty *= sc;
-    ftz *= sc;
-    const double inv_kt = 1.0 / kt;
-    hx = -(ftx + eta_t * vtx) * inv_kt;
-    hy = -(fty + eta_t * vty) * inv_kt;
-    hz = -(ftz + eta_t * vtz) * inv_kt;
-  }
-  h[0] = hx;
-  h[1] = hy;
-  h[2] = hz;
-
+  const bool slip = ft2 > fscrit * fscrit;
+  const double sc = fscrit / std::sqrt(ft2);
+  const double sftx = ftx * sc, sfty = fty * sc, sftz = ftz * sc;
+  const double inv_kt = 1.0 / kt;
+  hx = slip ? -(sftx + eta_t * vtx) * inv_kt : hx;
+  hy = slip ? -(sfty + eta_t * vty) * inv_kt : hy;
+  hz = slip ? -(sftz + eta_t * vtz) * inv_kt : hz;
+  ftx = slip ? sftx : ftx;
+  fty = slip ? sfty : fty;
+  ftz = slip ? sftz : ftz;
   ContactOutput out;
+  out.hx = hx;
+  out.hy = hy;
+  out.hz = hz;
   out.fx = fn * c.nx + ftx;
   out.fy = fn * c.ny + fty;
   out.fz = fn * c.nz + ftz;
@@ -147,6 +145,18 @@ struct ContactOutput {
   out.cz = c.nx * fty - c.ny * ftx;
   out.fn = fn;
   return out;
+}
+
+// The same, with the history h[3] updated in place (for single contacts and tests).
+inline ContactOutput hertz_mindlin(const ContactConstants& k, ContactInput c, double dt, double* h) {
+  c.hx = h[0];
+  c.hy = h[1];
+  c.hz = h[2];
+  const ContactOutput o = hertz_mindlin(k, c, dt);
+  h[0] = o.hx;
+  h[1] = o.hy;
+  h[2] = o.hz;
+  return o;
 }
 
 }  // namespace silo::sim

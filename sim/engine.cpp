@@ -57,12 +57,13 @@ Engine::Engine(const SimConfig& cfg, const Checkpoint& cp) : cfg_(cfg) {
     p_.tx[k] = cp.tx[k]; p_.ty[k] = cp.ty[k]; p_.tz[k] = cp.tz[k];
     max_tag_ = std::max(max_tag_, cp.tag[k] + 1);
   }
-  p_.wall_history = cp.wall_history;
-  for (std::size_t k = 0; k < n; ++k)
-    for (int slot = 0; slot < kWallSlots; ++slot) {
-      const double* h = &p_.wall_history[(k * kWallSlots + slot) * 3];
-      if (h[0] != 0.0 || h[1] != 0.0 || h[2] != 0.0) p_.wall_touch[k] |= static_cast<std::uint8_t>(1u << slot);
-    }
+  for (std::size_t k = 0; k < n; ++k) {
+    const double* h = &cp.wall_history[k * kWallSlots * 3];
+    p_.set_wall_history(k, h);
+    for (int slot = 0; slot < kWallSlots; ++slot)
+      if (h[3 * slot] != 0.0 || h[3 * slot + 1] != 0.0 || h[3 * slot + 2] != 0.0)
+        p_.wall_touch[k] |= static_cast<std::uint8_t>(1u << slot);
+  }
   for (std::size_t e = 0; e < cp.exit_tag.size(); ++e) {
     exits_.push_back({cp.exit_tag[e], cp.exit_time_s[e]});
     max_tag_ = std::max(max_tag_, cp.exit_tag[e] + 1);
@@ -91,14 +92,16 @@ Engine::Engine(const SimConfig& cfg, const Checkpoint& cp) : cfg_(cfg) {
 // Forces at the current state without advancing the contact histories (as LAMMPS's setup
 // force evaluation does).
 void Engine::refresh_forces() {
-  const std::vector<double> hx = nl_.hx, hy = nl_.hy, hz = nl_.hz, wh = p_.wall_history;
+  const std::vector<double> hx = nl_.hx, hy = nl_.hy, hz = nl_.hz;
+  std::vector<double> wh[kWallSlots * 3];
+  for (int s = 0; s < kWallSlots * 3; ++s) wh[s] = p_.wall_h[s];
   const std::vector<std::uint8_t> touching = nl_.touching, wall_touch = p_.wall_touch;
   compute_forces();
   nl_.hx = hx;
   nl_.hy = hy;
   nl_.hz = hz;
   nl_.touching = touching;
-  p_.wall_history = wh;
+  for (int s = 0; s < kWallSlots * 3; ++s) p_.wall_h[s] = wh[s];
   p_.wall_touch = wall_touch;
 }
 
@@ -180,67 +183,6 @@ void Engine::compute_forces() {
   wall_forces();
 }
 
-// Half kick and drift:  v += dt/2 F/m,  w += dt/2 T/I (I = 2/5 m R^2),  x += dt v.
-// Also the largest displacement since the last build (skin criterion) and whether a particle
-// fell below the exit plane.
-bool Engine::first_half(double* max_disp2, bool finish_previous) {
-  const int n = static_cast<int>(p_.size());
-  const double dt = cfg_.dt_s, dtf = 0.5 * cfg_.dt_s;
-  const double exit_y = geom_.exit_y;
-  const bool planar = cfg_.dimension == Dimension::Strict2D;
-  double md2 = 0.0;
-  int crossed = 0;
-  Particles& p = p_;
-  const double* x0 = nl_.x0.data();
-  const double* y0 = nl_.y0.data();
-  const double* z0 = nl_.z0.data();
-#pragma omp parallel for schedule(static) reduction(max : md2) reduction(| : crossed) if (n >= parallel_threshold_)
-  for (int i = 0; i < n; ++i) {
-    const double im = dtf / p.mass[i];
-    const double ii = dtf / (0.4 * p.mass[i] * p.radius[i] * p.radius[i]);
-    const int kicks = finish_previous ? 2 : 1;
-    for (int k = 0; k < kicks; ++k) {
-      p.vx[i] += im * p.fx[i];
-      p.vy[i] += im * p.fy[i];
-      p.wz[i] += ii * p.tz[i];
-      if (!planar) {
-        p.vz[i] += im * p.fz[i];
-        p.wx[i] += ii * p.tx[i];
-        p.wy[i] += ii * p.ty[i];
-      }
-    }
-    p.x[i] += dt * p.vx[i];
-    p.y[i] += dt * p.vy[i];
-    if (!planar) p.z[i] += dt * p.vz[i];
-    const double dx = p.x[i] - x0[i], dy = p.y[i] - y0[i], dz = p.z[i] - z0[i];
-    md2 = std::max(md2, dx * dx + dy * dy + dz * dz);
-    crossed |= p.y[i] < exit_y;
-  }
-  *max_disp2 = md2;
-  return crossed != 0;
-}
-
-// Second half kick:  v += dt/2 F/m,  w += dt/2 T/I.
-void Engine::second_half() {
-  const int n = static_cast<int>(p_.size());
-  const double dtf = 0.5 * cfg_.dt_s;
-  const bool planar = cfg_.dimension == Dimension::Strict2D;
-  Particles& p = p_;
-#pragma omp parallel for schedule(static) if (n >= parallel_threshold_)
-  for (int i = 0; i < n; ++i) {
-    const double im = dtf / p.mass[i];
-    const double ii = dtf / (0.4 * p.mass[i] * p.radius[i] * p.radius[i]);
-    p.vx[i] += im * p.fx[i];
-    p.vy[i] += im * p.fy[i];
-    p.wz[i] += ii * p.tz[i];
-    if (!planar) {
-      p.vz[i] += im * p.fz[i];
-      p.wx[i] += ii * p.tx[i];
-      p.wy[i] += ii * p.ty[i];
-    }
-  }
-}
-
 // Remove particles below the exit plane, re-sort for locality now and then, rebuild the list.
 void Engine::rebuild() {
   const int n = static_cast<int>(p_.size());
@@ -276,152 +218,6 @@ void Engine::rebuild() {
   }
   if (removed || sort_now) p_.gather(order);
   nl_.build(p_, grid_, cutoff_, max_tag_);
-}
-
-// ---------------------------------------------------------------------------------------------
-// Pair forces, one per listed pair into its slot (contact_model.h has the equations).
-// The scenes are monodisperse: R* = R/2 and m* = m/2 for every pair (pair_k_).
-void Engine::pair_forces() {
-  NeighborList& L = nl_;
-  const Particles& p = p_;
-  const ContactConstants k = pair_k_;
-  const double dt = cfg_.dt_s, R = cfg_.radius_m();
-  const double rsum = 2.0 * R, rsum2 = rsum * rsum;
-  const std::int64_t np = static_cast<std::int64_t>(L.pair_count());
-  const int n = static_cast<int>(p_.size());
-#pragma omp parallel for schedule(static) if (n >= parallel_threshold_)
-  for (std::int64_t q = 0; q < np; ++q) {
-    const int i = L.pi[q], j = L.pj[q];
-    const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
-    const double r2 = dx * dx + dy * dy + dz * dz;
-    if (r2 >= rsum2) {
-      // Not touching: no force, and the history is dropped (slots written only on separation).
-      if (L.touching[q]) {
-        L.touching[q] = 0;
-        L.hx[q] = L.hy[q] = L.hz[q] = 0.0;
-        L.pfx[q] = L.pfy[q] = L.pfz[q] = 0.0;
-        L.pcx[q] = L.pcy[q] = L.pcz[q] = 0.0;
-        L.phalf_delta[q] = 0.0;
-      }
-      continue;
-    }
-    L.touching[q] = 1;
-    const double r = std::sqrt(r2), inv_r = 1.0 / r;
-    ContactInput c;
-    c.nx = dx * inv_r;
-    c.ny = dy * inv_r;
-    c.nz = dz * inv_r;
-    c.delta = rsum - r;
-    c.vrx = p.vx[i] - p.vx[j];
-    c.vry = p.vy[i] - p.vy[j];
-    c.vrz = p.vz[i] - p.vz[j];
-    c.wrx = R * (p.wx[i] + p.wx[j]);
-    c.wry = R * (p.wy[i] + p.wy[j]);
-    c.wrz = R * (p.wz[i] + p.wz[j]);
-    double h[3] = {L.hx[q], L.hy[q], L.hz[q]};
-    const ContactOutput o = hertz_mindlin(k, c, dt, h);
-    L.hx[q] = h[0];
-    L.hy[q] = h[1];
-    L.hz[q] = h[2];
-    L.pfx[q] = o.fx;
-    L.pfy[q] = o.fy;
-    L.pfz[q] = o.fz;
-    L.pcx[q] = o.cx;
-    L.pcy[q] = o.cy;
-    L.pcz[q] = o.cz;
-    L.phalf_delta[q] = 0.5 * c.delta;
-  }
-}
-
-// Per particle, in partner-tag order:  F_i = m g + sum_pairs (+-F_pair),
-// T_i = -sum_pairs (R_i - delta/2) (n x F_t)  (the same sign for both bodies of a pair).
-void Engine::gather_pair_forces() {
-  const NeighborList& L = nl_;
-  Particles& p = p_;
-  const int n = static_cast<int>(p_.size());
-  const double g = gravity_;
-#pragma omp parallel for schedule(static) if (n >= parallel_threshold_)
-  for (int i = 0; i < n; ++i) {
-    double fx = 0.0, fy = -p.mass[i] * g, fz = 0.0, tx = 0.0, ty = 0.0, tz = 0.0;
-    const double R = p.radius[i];
-    for (int e = L.gather_start[i]; e < L.gather_start[i + 1]; ++e) {
-      const int entry = L.gather_entry[e];
-      const int k = entry >> 1;
-      const double sign = (entry & 1) ? -1.0 : 1.0;
-      fx += sign * L.pfx[k];
-      fy += sign * L.pfy[k];
-      fz += sign * L.pfz[k];
-      const double arm = R - L.phalf_delta[k];
-      tx -= arm * L.pcx[k];
-      ty -= arm * L.pcy[k];
-      tz -= arm * L.pcz[k];
-    }
-    p.fx[i] = fx; p.fy[i] = fy; p.fz[i] = fz;
-    p.tx[i] = tx; p.ty[i] = ty; p.tz[i] = tz;
-  }
-}
-
-// Walls: the same contact with R* = R_i, m* = m_i (wall_k_), v_r = v_i, w_r = R_i w_i, torque
-// arm R_i; each wall keeps its own history slot, and a bit in wall_touch says which slots hold one,
-// so a particle clear of every wall costs a few comparisons. Then the temporary settling drag
-// F -= c m v, T -= c I w.
-void Engine::wall_forces() {
-  Particles& p = p_;
-  const SiloGeometry g = geom_;
-  const ContactConstants k = wall_k_;
-  const double dt = cfg_.dt_s, drag = settle_damping_, R = cfg_.radius_m();
-  const double m = p_.mass.empty() ? 0.0 : p_.mass[0], I = 0.4 * m * R * R;
-  const int n = static_cast<int>(p_.size());
-#pragma omp parallel for schedule(static) if (n >= parallel_threshold_)
-  for (int i = 0; i < n; ++i) {
-    const double x = p.x[i], y = p.y[i], z = p.z[i];
-    const double d_xlo = R - x, d_xhi = R - (g.width - x);
-    const double d_zlo = g.has_depth_walls ? R - z : -1.0, d_zhi = g.has_depth_walls ? R - (g.depth - z) : -1.0;
-    const bool near_bottom = y < R;
-    std::uint8_t mask = p.wall_touch[i];
-    if (mask == 0 && d_xlo <= 0 && d_xhi <= 0 && d_zlo <= 0 && d_zhi <= 0 && !near_bottom) {
-      if (drag > 0.0) {
-        p.fx[i] -= drag * m * p.vx[i]; p.fy[i] -= drag * m * p.vy[i]; p.fz[i] -= drag * m * p.vz[i];
-        p.tx[i] -= drag * I * p.wx[i]; p.ty[i] -= drag * I * p.wy[i]; p.tz[i] -= drag * I * p.wz[i];
-      }
-      continue;
-    }
-    double* hist = &p.wall_history[static_cast<std::size_t>(i) * kWallSlots * 3];
-    double fx = 0, fy = 0, fz = 0, tx = 0, ty = 0, tz = 0;
-    auto contact = [&](int slot, double delta, double nx, double ny, double nz) [[gnu::always_inline]] {
-      double* h = hist + 3 * slot;
-      const std::uint8_t bit = static_cast<std::uint8_t>(1u << slot);
-      if (delta <= 0.0) {
-        if (mask & bit) {
-          h[0] = h[1] = h[2] = 0.0;
-          mask &= static_cast<std::uint8_t>(~bit);
-        }
-        return;
-      }
-      mask |= bit;
-      const ContactInput c{nx, ny, nz, delta, p.vx[i], p.vy[i], p.vz[i], R * p.wx[i], R * p.wy[i], R * p.wz[i]};
-      const ContactOutput o = hertz_mindlin(k, c, dt, h);
-      fx += o.fx; fy += o.fy; fz += o.fz;
-      tx -= R * o.cx; ty -= R * o.cy; tz -= R * o.cz;
-    };
-    contact(kWallXLo, d_xlo, 1.0, 0.0, 0.0);
-    contact(kWallXHi, d_xhi, -1.0, 0.0, 0.0);
-    contact(kWallZLo, d_zlo, 0.0, 0.0, 1.0);
-    contact(kWallZHi, d_zhi, 0.0, 0.0, -1.0);
-    if (near_bottom) {
-      const BottomContact b = closest_bottom(g, x, y);
-      contact(kWallBottom, R - b.distance, b.nx, b.ny, 0.0);
-    } else {
-      contact(kWallBottom, -1.0, 0.0, 1.0, 0.0);
-    }
-    p.wall_touch[i] = mask;
-    if (drag > 0.0) {
-      fx -= drag * m * p.vx[i]; fy -= drag * m * p.vy[i]; fz -= drag * m * p.vz[i];
-      tx -= drag * I * p.wx[i]; ty -= drag * I * p.wy[i]; tz -= drag * I * p.wz[i];
-    }
-    p.fx[i] += fx; p.fy[i] += fy; p.fz[i] += fz;
-    p.tx[i] += tx; p.ty[i] += ty; p.tz[i] += tz;
-  }
 }
 
 }  // namespace silo::sim

@@ -116,8 +116,13 @@ class Engine {
   void compute_forces();
   void pair_forces();
   void gather_pair_forces();
-  void wall_forces();
-  bool first_half(double* max_disp2, bool finish_previous);  // true if a particle crossed the exit plane
+  void wall_forces();            // wall_forces.cpp
+  void depth_wall_forces();
+  void edge_wall_forces();
+  void settling_drag();
+  bool first_half(double* max_disp2, bool finish_previous);  // integrate.cpp
+  template <bool Planar, bool Twice>
+  bool kick_drift(double* max_disp2);  // true if a particle crossed the exit plane
   void second_half();
   void check_state();
 };

@@ -65,7 +65,9 @@ std::uint64_t Engine::state_hash() const {
     if (i < 0) continue;
     f.add(&p_.tag[i], sizeof(std::int32_t));
     for (const auto* a : {&p_.x, &p_.y, &p_.z, &p_.vx, &p_.vy, &p_.vz, &p_.wx, &p_.wy, &p_.wz}) f.add((*a)[i]);
-    f.add(&p_.wall_history[static_cast<std::size_t>(i) * kWallSlots * 3], sizeof(double) * kWallSlots * 3);
+    double wh[kWallSlots * 3];
+    p_.wall_history_of(i, wh);
+    f.add(wh, sizeof wh);
   }
   for (const auto& e : exits_) {
     f.add(&e.tag, sizeof e.tag);
@@ -144,7 +146,8 @@ Checkpoint Engine::checkpoint() const {
     c.wx.push_back(p_.wx[i]); c.wy.push_back(p_.wy[i]); c.wz.push_back(p_.wz[i]);
     c.fx.push_back(p_.fx[i]); c.fy.push_back(p_.fy[i]); c.fz.push_back(p_.fz[i]);
     c.tx.push_back(p_.tx[i]); c.ty.push_back(p_.ty[i]); c.tz.push_back(p_.tz[i]);
-    const double* h = &p_.wall_history[static_cast<std::size_t>(i) * kWallSlots * 3];
+    double h[kWallSlots * 3];
+    p_.wall_history_of(i, h);
     c.wall_history.insert(c.wall_history.end(), h, h + kWallSlots * 3);
   }
   // Touching pairs with their histories, sorted by (tag_a, tag_b).

@@ -93,7 +93,7 @@ void NeighborList::build(const Particles& p, const CellGrid& grid, double cutoff
   hx.assign(np, 0.0); hy.assign(np, 0.0); hz.assign(np, 0.0);
   touching.assign(np, 0);
   pfx.assign(np, 0.0); pfy.assign(np, 0.0); pfz.assign(np, 0.0);
-  pcx.assign(np, 0.0); pcy.assign(np, 0.0); pcz.assign(np, 0.0);
+  ptx.assign(np, 0.0); pty.assign(np, 0.0); ptz.assign(np, 0.0);
   phalf_delta.assign(np, 0.0);
 #pragma omp parallel for schedule(static) if (n >= parallel_threshold)
   for (int i = 0; i < n; ++i) {

@@ -32,7 +32,7 @@ class NeighborList {
   std::vector<std::uint8_t> touching;             // touching at the last force evaluation
   // Per-pair results of the last force evaluation (zero when not touching).
   std::vector<double> pfx, pfy, pfz;              // force on i, N
-  std::vector<double> pcx, pcy, pcz;              // n x F_t, N
+  std::vector<double> ptx, pty, ptz;              // torque term -(R - delta/2) (n x F_t) on both bodies, N m
   std::vector<double> phalf_delta;                // delta/2, m (torque arm is R - delta/2)
   // Gather index: for particle k, entries gather_start[k] .. gather_start[k+1]; each entry is
   // pair*2 + side (side 1 when k is the pair's j), sorted by partner tag.

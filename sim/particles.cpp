@@ -12,10 +12,6 @@ void Particles::gather(const std::vector<std::int32_t>& order) {
   std::vector<std::int32_t> tag_new(n);
   for (std::size_t k = 0; k < n; ++k) tag_new[k] = tag[order[k]];
   tag.swap(tag_new);
-  std::vector<double> wh(n * kWallSlots * 3);
-  for (std::size_t k = 0; k < n; ++k)
-    for (int s = 0; s < kWallSlots * 3; ++s) wh[k * kWallSlots * 3 + s] = wall_history[order[k] * kWallSlots * 3 + s];
-  wall_history.swap(wh);
   std::vector<std::uint8_t> wt(n);
   for (std::size_t k = 0; k < n; ++k) wt[k] = wall_touch[order[k]];
   wall_touch.swap(wt);

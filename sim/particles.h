@@ -20,7 +20,9 @@ struct Particles {
   std::vector<double> tx, ty, tz;        // torque of the last evaluation, N m
   std::vector<double> radius;            // m
   std::vector<double> mass;              // kg
-  std::vector<double> wall_history;      // [i][slot][xyz] tangential displacement per wall, m
+  // Tangential displacement per wall, m: wall_h[slot * 3 + xyz][i] (one array per slot and
+  // component, so the wall kernel reads them contiguously; checkpoints hold them as [i][slot][xyz]).
+  std::vector<double> wall_h[kWallSlots * 3];
   std::vector<std::uint8_t> wall_touch;  // bit per wall slot: that slot holds a history (is touching)
 
   std::size_t size() const { return tag.size(); }
@@ -30,18 +32,26 @@ struct Particles {
   void for_each_scalar_array(F&& f) {
     f(x); f(y); f(z); f(vx); f(vy); f(vz); f(wx); f(wy); f(wz);
     f(fx); f(fy); f(fz); f(tx); f(ty); f(tz); f(radius); f(mass);
+    for (auto& h : wall_h) f(h);
   }
 
   void resize(std::size_t n) {
     tag.resize(n);
     for_each_scalar_array([n](std::vector<double>& a) { a.resize(n, 0.0); });
-    wall_history.resize(n * kWallSlots * 3, 0.0);
     wall_touch.resize(n, 0);
   }
 
   // Reorder so that new index k holds old index order[k]. order may be shorter than size()
   // (the particles it leaves out are dropped).
   void gather(const std::vector<std::int32_t>& order);
+
+  // Wall histories of particle i as [slot][xyz] (the checkpoint layout), and back.
+  void wall_history_of(std::size_t i, double out[kWallSlots * 3]) const {
+    for (int s = 0; s < kWallSlots * 3; ++s) out[s] = wall_h[s][i];
+  }
+  void set_wall_history(std::size_t i, const double in[kWallSlots * 3]) {
+    for (int s = 0; s < kWallSlots * 3; ++s) wall_h[s][i] = in[s];
+  }
 };
 
 }  // namespace silo::sim

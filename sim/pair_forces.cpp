@@ -1,0 +1,127 @@
+// Pair forces: one Hertz-Mindlin contact per listed pair into that pair's slots, then a gather
+// per particle in partner-tag order (neighbor_list.h explains why: bitwise independence of
+// thread count and memory order).
+//
+// The pair loop is written to vectorise: pairs that do not touch go through the same arithmetic
+// with the overlap set to zero (every force term is then zero) and their history is cleared, so
+// the loop has no branch. contact_model.h's branches are selects for the same reason.
+#include <algorithm>
+#include <cmath>
+
+#include "sim/engine.h"
+
+namespace silo::sim {
+
+// For every listed pair (i, j), with n = (x_i - x_j)/|x_i - x_j| and delta = 2R - |x_i - x_j|:
+//   F_i = hertz_mindlin(...) (F_j = -F_i),  torque term T = -(R - delta/2) (n x F_t) on both.
+// The scenes are monodisperse: R* = R/2 and m* = m/2 for every pair (pair_k_).
+//
+// In blocks of kPairBlock pairs, two vector loops: the first gathers the two particles' state
+// and forms the contact's geometry and kinematics into small arrays on the stack (L1), the
+// second applies the contact law to them with contiguous loads only. One loop doing both needs
+// more live values than there are vector registers, and spills.
+namespace {
+constexpr int kPairBlock = 64;
+struct alignas(64) PairBlock {
+  double nx[kPairBlock], ny[kPairBlock], nz[kPairBlock], delta[kPairBlock];
+  double vrx[kPairBlock], vry[kPairBlock], vrz[kPairBlock];
+  double wrx[kPairBlock], wry[kPairBlock], wrz[kPairBlock];
+};
+}  // namespace
+
+void Engine::pair_forces() {
+  NeighborList& L = nl_;
+  const ContactConstants k = pair_k_;
+  const double dt = cfg_.dt_s, R = cfg_.radius_m();
+  const double rsum = 2.0 * R, rsum2 = rsum * rsum;
+  const std::int64_t np = static_cast<std::int64_t>(L.pair_count());
+  const std::int64_t nblocks = (np + kPairBlock - 1) / kPairBlock;
+  const int n = static_cast<int>(p_.size());
+  const double* __restrict x = p_.x.data(); const double* __restrict y = p_.y.data(); const double* __restrict z = p_.z.data();
+  const double* __restrict vx = p_.vx.data(); const double* __restrict vy = p_.vy.data(); const double* __restrict vz = p_.vz.data();
+  const double* __restrict wx = p_.wx.data(); const double* __restrict wy = p_.wy.data(); const double* __restrict wz = p_.wz.data();
+  const std::int32_t* __restrict pi = L.pi.data(); const std::int32_t* __restrict pj = L.pj.data();
+  double* __restrict hx = L.hx.data(); double* __restrict hy = L.hy.data(); double* __restrict hz = L.hz.data();
+  double* __restrict fx = L.pfx.data(); double* __restrict fy = L.pfy.data(); double* __restrict fz = L.pfz.data();
+  double* __restrict tx = L.ptx.data(); double* __restrict ty = L.pty.data(); double* __restrict tz = L.ptz.data();
+  double* __restrict half_delta = L.phalf_delta.data();
+  std::uint8_t* __restrict touching = L.touching.data();
+#pragma omp parallel for schedule(static) if (n >= parallel_threshold_)
+  for (std::int64_t blk = 0; blk < nblocks; ++blk) {
+    PairBlock b;
+    const std::int64_t q0 = blk * kPairBlock;
+    const int m = static_cast<int>(std::min<std::int64_t>(kPairBlock, np - q0));
+    // 1. geometry and kinematics; delta = 0 when not touching (every force term is then zero)
+#pragma omp simd
+    for (int l = 0; l < m; ++l) {
+      const int i = pi[q0 + l], j = pj[q0 + l];
+      const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      const double r = std::sqrt(r2), inv_r = 1.0 / r;
+      b.nx[l] = dx * inv_r;
+      b.ny[l] = dy * inv_r;
+      b.nz[l] = dz * inv_r;
+      b.delta[l] = r2 < rsum2 ? rsum - r : 0.0;
+      b.vrx[l] = vx[i] - vx[j];
+      b.vry[l] = vy[i] - vy[j];
+      b.vrz[l] = vz[i] - vz[j];
+      b.wrx[l] = R * (wx[i] + wx[j]);
+      b.wry[l] = R * (wy[i] + wy[j]);
+      b.wrz[l] = R * (wz[i] + wz[j]);
+    }
+    // 2. the contact law
+#pragma omp simd
+    for (int l = 0; l < m; ++l) {
+      const std::int64_t q = q0 + l;
+      const bool touch = b.delta[l] > 0.0;
+      const ContactInput c{b.nx[l],  b.ny[l],  b.nz[l],  b.delta[l], b.vrx[l], b.vry[l], b.vrz[l],
+                           b.wrx[l], b.wry[l], b.wrz[l], hx[q],      hy[q],      hz[q]};
+      const ContactOutput o = hertz_mindlin(k, c, dt);
+      // Not touching: no force, and the history is dropped.
+      hx[q] = touch ? o.hx : 0.0;
+      hy[q] = touch ? o.hy : 0.0;
+      hz[q] = touch ? o.hz : 0.0;
+      fx[q] = touch ? o.fx : 0.0;
+      fy[q] = touch ? o.fy : 0.0;
+      fz[q] = touch ? o.fz : 0.0;
+      const double arm = R - 0.5 * c.delta;
+      tx[q] = touch ? -(arm * o.cx) : 0.0;
+      ty[q] = touch ? -(arm * o.cy) : 0.0;
+      tz[q] = touch ? -(arm * o.cz) : 0.0;
+      half_delta[q] = 0.5 * c.delta;
+      touching[q] = touch;
+    }
+  }
+}
+
+// Per particle, in partner-tag order:  F_i = m g + sum_pairs (+-F_pair),  T_i = sum_pairs T_pair
+// (the torque term has the same sign for both bodies of a pair).
+void Engine::gather_pair_forces() {
+  const NeighborList& L = nl_;
+  Particles& p = p_;
+  const int n = static_cast<int>(p_.size());
+  const double weight = -p_.mass.front() * gravity_;
+  const std::int32_t* __restrict start = L.gather_start.data();
+  const std::int32_t* __restrict entries = L.gather_entry.data();
+  const double* __restrict pfx = L.pfx.data(); const double* __restrict pfy = L.pfy.data(); const double* __restrict pfz = L.pfz.data();
+  const double* __restrict ptx = L.ptx.data(); const double* __restrict pty = L.pty.data(); const double* __restrict ptz = L.ptz.data();
+#pragma omp parallel for schedule(static) if (n >= parallel_threshold_)
+  for (int i = 0; i < n; ++i) {
+    double fx = 0.0, fy = weight, fz = 0.0, tx = 0.0, ty = 0.0, tz = 0.0;
+    for (int e = start[i]; e < start[i + 1]; ++e) {
+      const int entry = entries[e];
+      const int k = entry >> 1;
+      const double sign = (entry & 1) ? -1.0 : 1.0;
+      fx += sign * pfx[k];
+      fy += sign * pfy[k];
+      fz += sign * pfz[k];
+      tx += ptx[k];
+      ty += pty[k];
+      tz += ptz[k];
+    }
+    p.fx[i] = fx; p.fy[i] = fy; p.fz[i] = fz;
+    p.tx[i] = tx; p.ty[i] = ty; p.tz[i] = tz;
+  }
+}
+
+}  // namespace silo::sim

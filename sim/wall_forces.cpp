@@ -1,0 +1,126 @@
+// Wall forces. A wall is a body of the same material with infinite radius and mass: the same
+// Hertz-Mindlin contact with R* = R_i, m* = m_i (wall_k_), v_r = v_i, w_r = R_i w_i, torque
+// arm R_i, and a history slot per wall (Particles::wall_h).
+//
+// Two loops, because the walls are met at very different rates:
+// - the front and back walls (quasi-2D): the gap between a sphere and them is 0.1 d, so nearly
+//   every sphere touches one of them at every step. One vectorised loop over all particles
+//   computes the contact with the nearer of the two (a sphere cannot touch both, depth >= d);
+//   the farther wall's history is cleared. A sphere clear of both goes through the same
+//   arithmetic with zero overlap, which gives zero force.
+// - the side walls and the bottom (with the outlet corners and the plug): a few percent of the
+//   spheres, found by a cheap test; a bit per slot in wall_touch says which hold a history.
+// Then the temporary settling drag F -= c m v, T -= c I w.
+#include <cmath>
+
+#include "sim/engine.h"
+
+namespace silo::sim {
+
+void Engine::wall_forces() {
+  if (geom_.has_depth_walls) depth_wall_forces();
+  edge_wall_forces();
+  if (settle_damping_ > 0.0) settling_drag();
+}
+
+// Front (z = 0) and back (z = depth) walls, nearer one per particle:
+//   delta = R - z, n = +z   (z < depth/2)     delta = R - (depth - z), n = -z   (otherwise)
+void Engine::depth_wall_forces() {
+  const ContactConstants k = wall_k_;
+  const double dt = cfg_.dt_s, R = cfg_.radius_m(), depth = geom_.depth, mid = 0.5 * geom_.depth;
+  const int n = static_cast<int>(p_.size());
+  Particles& p = p_;
+  const double* __restrict z = p.z.data();
+  const double* __restrict vx = p.vx.data(); const double* __restrict vy = p.vy.data(); const double* __restrict vz = p.vz.data();
+  const double* __restrict wx = p.wx.data(); const double* __restrict wy = p.wy.data(); const double* __restrict wz = p.wz.data();
+  double* __restrict fx = p.fx.data(); double* __restrict fy = p.fy.data(); double* __restrict fz = p.fz.data();
+  double* __restrict tx = p.tx.data(); double* __restrict ty = p.ty.data(); double* __restrict tz = p.tz.data();
+  double* __restrict lo_x = p.wall_h[3 * kWallZLo].data();
+  double* __restrict lo_y = p.wall_h[3 * kWallZLo + 1].data();
+  double* __restrict lo_z = p.wall_h[3 * kWallZLo + 2].data();
+  double* __restrict hi_x = p.wall_h[3 * kWallZHi].data();
+  double* __restrict hi_y = p.wall_h[3 * kWallZHi + 1].data();
+  double* __restrict hi_z = p.wall_h[3 * kWallZHi + 2].data();
+#pragma omp parallel for simd schedule(static) if (n >= parallel_threshold_)
+  for (int i = 0; i < n; ++i) {
+    const bool lo = z[i] < mid;
+    const double delta = lo ? R - z[i] : R - (depth - z[i]);
+    const bool touch = delta > 0.0;
+    const ContactInput c{0.0, 0.0, lo ? 1.0 : -1.0, touch ? delta : 0.0, vx[i], vy[i], vz[i], R * wx[i], R * wy[i], R * wz[i],
+                         lo ? lo_x[i] : hi_x[i], lo ? lo_y[i] : hi_y[i], lo ? lo_z[i] : hi_z[i]};
+    const ContactOutput o = hertz_mindlin(k, c, dt);
+    const double kx = touch ? o.hx : 0.0, ky = touch ? o.hy : 0.0, kz = touch ? o.hz : 0.0;
+    lo_x[i] = lo ? kx : 0.0; lo_y[i] = lo ? ky : 0.0; lo_z[i] = lo ? kz : 0.0;
+    hi_x[i] = lo ? 0.0 : kx; hi_y[i] = lo ? 0.0 : ky; hi_z[i] = lo ? 0.0 : kz;
+    fx[i] += touch ? o.fx : 0.0;
+    fy[i] += touch ? o.fy : 0.0;
+    fz[i] += touch ? o.fz : 0.0;
+    tx[i] -= touch ? R * o.cx : 0.0;
+    ty[i] -= touch ? R * o.cy : 0.0;
+    tz[i] -= touch ? R * o.cz : 0.0;
+  }
+}
+
+// Side walls x = 0 and x = W, and the bottom (closest point: floor, outlet corner, or the plug).
+void Engine::edge_wall_forces() {
+  Particles& p = p_;
+  const SiloGeometry g = geom_;
+  const ContactConstants k = wall_k_;
+  const double dt = cfg_.dt_s, R = cfg_.radius_m();
+  constexpr std::uint8_t kEdgeBits = (1u << kWallXLo) | (1u << kWallXHi) | (1u << kWallBottom);
+  const int n = static_cast<int>(p_.size());
+#pragma omp parallel for schedule(static) if (n >= parallel_threshold_)
+  for (int i = 0; i < n; ++i) {
+    const double x = p.x[i], y = p.y[i];
+    const double d_xlo = R - x, d_xhi = R - (g.width - x);
+    const bool near_bottom = y < R;
+    std::uint8_t mask = p.wall_touch[i];
+    if ((mask & kEdgeBits) == 0 && d_xlo <= 0 && d_xhi <= 0 && !near_bottom) continue;
+    double fx = 0, fy = 0, fz = 0, tx = 0, ty = 0, tz = 0;
+    auto contact = [&](int slot, double delta, double nx, double ny) __attribute__((always_inline)) {
+      double h[3] = {p.wall_h[3 * slot][i], p.wall_h[3 * slot + 1][i], p.wall_h[3 * slot + 2][i]};
+      const std::uint8_t bit = static_cast<std::uint8_t>(1u << slot);
+      if (delta <= 0.0) {
+        if (mask & bit) {
+          p.wall_h[3 * slot][i] = p.wall_h[3 * slot + 1][i] = p.wall_h[3 * slot + 2][i] = 0.0;
+          mask &= static_cast<std::uint8_t>(~bit);
+        }
+        return;
+      }
+      mask |= bit;
+      const ContactInput c{nx, ny, 0.0, delta, p.vx[i], p.vy[i], p.vz[i], R * p.wx[i], R * p.wy[i], R * p.wz[i]};
+      const ContactOutput o = hertz_mindlin(k, c, dt, h);
+      p.wall_h[3 * slot][i] = h[0];
+      p.wall_h[3 * slot + 1][i] = h[1];
+      p.wall_h[3 * slot + 2][i] = h[2];
+      fx += o.fx; fy += o.fy; fz += o.fz;
+      tx -= R * o.cx; ty -= R * o.cy; tz -= R * o.cz;
+    };
+    contact(kWallXLo, d_xlo, 1.0, 0.0);
+    contact(kWallXHi, d_xhi, -1.0, 0.0);
+    if (near_bottom) {
+      const BottomContact b = closest_bottom(g, x, y);
+      contact(kWallBottom, R - b.distance, b.nx, b.ny);
+    } else {
+      contact(kWallBottom, -1.0, 0.0, 1.0);
+    }
+    p.wall_touch[i] = mask;
+    p.fx[i] += fx; p.fy[i] += fy; p.fz[i] += fz;
+    p.tx[i] += tx; p.ty[i] += ty; p.tz[i] += tz;
+  }
+}
+
+// The temporary settling drag:  F -= c m v,  T -= c I w  (I = 2/5 m R^2).
+void Engine::settling_drag() {
+  Particles& p = p_;
+  const double R = cfg_.radius_m(), m = p_.mass.empty() ? 0.0 : p_.mass[0], I = 0.4 * m * R * R;
+  const double cm = settle_damping_ * m, ci = settle_damping_ * I;
+  const int n = static_cast<int>(p_.size());
+#pragma omp parallel for simd schedule(static) if (n >= parallel_threshold_)
+  for (int i = 0; i < n; ++i) {
+    p.fx[i] -= cm * p.vx[i]; p.fy[i] -= cm * p.vy[i]; p.fz[i] -= cm * p.vz[i];
+    p.tx[i] -= ci * p.wx[i]; p.ty[i] -= ci * p.wy[i]; p.tz[i] -= ci * p.wz[i];
+  }
+}
+
+}  // namespace silo::sim
