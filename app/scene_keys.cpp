@@ -184,7 +184,7 @@ std::vector<SceneKey> make_keys() {
       real("protocol.drain_time_s", "simulated time after the plug is removed, s", REF(sim.drain_time_s)),
       choice<Dimension>("model.dimension", "\"quasi2d\" (spheres between front and back walls) or \"2d\" (centres in one plane)",
                         {{"quasi2d", Dimension::Quasi2D}, {"2d", Dimension::Strict2D}}, REF(sim.dimension)),
-      choice<Precision>("model.precision", "\"double\" (\"mixed\" is planned and refused for now)", {{"double", Precision::Double}, {"mixed", Precision::Mixed}},
+      choice<Precision>("model.precision", "\"double\" (the reference) or \"mixed\" (contact forces in float, positions and velocities in double)", {{"double", Precision::Double}, {"mixed", Precision::Mixed}},
                         REF(sim.precision)),
       integer("run.threads", "simulation threads (0 = all cores)", REF(sim.threads)),
       real("output.sample_interval_s", "spacetime sampling interval, s (0 = from c0 and the bin height)", REF(output.sample_interval_s)),

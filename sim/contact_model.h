@@ -63,76 +63,91 @@ inline ContactConstants make_contact_constants(const ContactMaterial& m, double 
 }
 
 // Geometry and kinematics of one contact, as seen from body i.
-struct ContactInput {
-  double nx, ny, nz;        // unit normal from j (or the wall) to i
-  double delta;             // overlap, > 0
-  double vrx, vry, vrz;     // v_i - v_j (or v_i - v_wall)
-  double wrx, wry, wrz;     // R_i w_i + R_j w_j (or R_i w_i for a wall)
-  double hx = 0, hy = 0, hz = 0;  // tangential history xi before the step, m
+template <class T>
+struct ContactInputT {
+  T nx, ny, nz;        // unit normal from j (or the wall) to i
+  T delta;             // overlap, > 0
+  T vrx, vry, vrz;     // v_i - v_j (or v_i - v_wall)
+  T wrx, wry, wrz;     // R_i w_i + R_j w_j (or R_i w_i for a wall)
+  T hx = 0, hy = 0, hz = 0;  // tangential history xi before the step, m
 };
 
 // Result: force on i (j gets the opposite) and n x F_t, from which each torque follows:
 // tau_i = -arm_i (n x F_t), with arm_i = R_i - delta/2 for a pair and R_i for a wall.
-struct ContactOutput {
-  double fx, fy, fz;
-  double cx, cy, cz;        // n x F_t
-  double fn;                // signed normal force magnitude F_n (elastic + damping)
-  double hx, hy, hz;        // tangential history xi after the step, m
+template <class T>
+struct ContactOutputT {
+  T fx, fy, fz;
+  T cx, cy, cz;        // n x F_t
+  T fn;                // signed normal force magnitude F_n (elastic + damping)
+  T hx, hy, hz;        // tangential history xi after the step, m
+};
+
+using ContactInput = ContactInputT<double>;
+using ContactOutput = ContactOutputT<double>;
+
+// The constants in the working precision T of a kernel (float for model.precision = mixed).
+template <class T>
+struct ContactConstantsT {
+  T kn_sqrt_reff, eta_coeff, kt_sqrt_reff, friction;
+  explicit ContactConstantsT(const ContactConstants& k)
+      : kn_sqrt_reff(static_cast<T>(k.kn_sqrt_reff)), eta_coeff(static_cast<T>(k.eta_coeff)),
+        kt_sqrt_reff(static_cast<T>(k.kt_sqrt_reff)), friction(static_cast<T>(k.friction)) {}
 };
 
 // One Hertz-Mindlin contact step; the tangential history xi goes in with the input (c.h*) and
 // comes out with the result (out.h*). Values in and out, no pointers: loops over many contacts
 // (`omp simd`) then keep everything in vector registers.
-[[gnu::always_inline]] inline ContactOutput hertz_mindlin(const ContactConstants& k, const ContactInput& c, double dt) {
+template <class T, class K>
+[[gnu::always_inline]] inline ContactOutputT<T> hertz_mindlin_t(const K& k, const ContactInputT<T>& c, T dt) {
   // a = sqrt(R* delta);  normal elastic F_ne = k_n a delta with k_n = (4/3) E*
-  const double s = std::sqrt(c.delta);
-  const double kna = k.kn_sqrt_reff * s;
-  const double fne = kna * c.delta;
+  const T s = std::sqrt(c.delta);
+  const T kna = k.kn_sqrt_reff * s;
+  const T fne = kna * c.delta;
   // eta_n = eta0 sqrt(m* k_n a);  F_n = F_ne - eta_n v_n
-  const double eta_n = k.eta_coeff * std::sqrt(s);
-  const double vn = c.vrx * c.nx + c.vry * c.ny + c.vrz * c.nz;
-  const double fn = fne - eta_n * vn;
+  const T eta_n = k.eta_coeff * std::sqrt(s);
+  const T vn = c.vrx * c.nx + c.vry * c.ny + c.vrz * c.nz;
+  const T fn = fne - eta_n * vn;
 
   // v_t = v_r - (v_r . n) n - (R_i w_i + R_j w_j) x n
-  const double vtx = c.vrx - vn * c.nx - (c.wry * c.nz - c.wrz * c.ny);
-  const double vty = c.vry - vn * c.ny - (c.wrz * c.nx - c.wrx * c.nz);
-  const double vtz = c.vrz - vn * c.nz - (c.wrx * c.ny - c.wry * c.nx);
+  const T vtx = c.vrx - vn * c.nx - (c.wry * c.nz - c.wrz * c.ny);
+  const T vty = c.vry - vn * c.ny - (c.wrz * c.nx - c.wrx * c.nz);
+  const T vtz = c.vrz - vn * c.nz - (c.wrx * c.ny - c.wry * c.nx);
 
   // Written without branches (each "if" below is a select), so that loops over many contacts
   // vectorise; a lane that does not take a branch computes it anyway and discards the result.
   // 1. if xi . n != 0: rotate xi into the current tangent plane, keeping its length
   //    (xi' = xi - (xi . n) n, scaled by |xi| / |xi'|; zero when xi' = 0)
-  const double hx0 = c.hx, hy0 = c.hy, hz0 = c.hz;
-  const double hn = hx0 * c.nx + hy0 * c.ny + hz0 * c.nz;
-  const double len2 = hx0 * hx0 + hy0 * hy0 + hz0 * hz0;
-  const double px = hx0 - hn * c.nx, py = hy0 - hn * c.ny, pz = hz0 - hn * c.nz;
-  const double plen2 = px * px + py * py + pz * pz;
-  const double rscale = plen2 > 0.0 ? std::sqrt(len2 / plen2) : 0.0;
-  const bool rotate = hn != 0.0;
+  const T hx0 = c.hx, hy0 = c.hy, hz0 = c.hz;
+  const T hn = hx0 * c.nx + hy0 * c.ny + hz0 * c.nz;
+  const T len2 = hx0 * hx0 + hy0 * hy0 + hz0 * hz0;
+  const T px = hx0 - hn * c.nx, py = hy0 - hn * c.ny, pz = hz0 - hn * c.nz;
+  const T plen2 = px * px + py * py + pz * pz;
+  const T rscale = plen2 > T(0) ? std::sqrt(len2 / plen2) : T(0);
+  const bool rotate = hn != T(0);
   // 2. xi += v_t dt
-  double hx = (rotate ? px * rscale : hx0) + vtx * dt;
-  double hy = (rotate ? py * rscale : hy0) + vty * dt;
-  double hz = (rotate ? pz * rscale : hz0) + vtz * dt;
+  T hx = (rotate ? px * rscale : hx0) + vtx * dt;
+  T hy = (rotate ? py * rscale : hy0) + vty * dt;
+  T hz = (rotate ? pz * rscale : hz0) + vtz * dt;
   // 3. F_t = -k_t xi - eta_t v_t,  k_t = 8 G* a,  eta_t = 1.0 * eta_n
-  const double kt = k.kt_sqrt_reff * s;
-  const double eta_t = eta_n;
-  double ftx = -kt * hx - eta_t * vtx;
-  double fty = -kt * hy - eta_t * vty;
-  double ftz = -kt * hz - eta_t * vtz;
+  const T kt = k.kt_sqrt_reff * s;
+  const T eta_t = eta_n;
+  T ftx = -kt * hx - eta_t * vtx;
+  T fty = -kt * hy - eta_t * vty;
+  T ftz = -kt * hz - eta_t * vtz;
   // 4. Coulomb: if |F_t| > mu |F_n|: F_t scaled to F_scrit = mu |F_n|, xi = -(F_t + eta_t v_t)/k_t
-  const double fscrit = k.friction * std::fabs(fn);
-  const double ft2 = ftx * ftx + fty * fty + ftz * ftz;
+  const T fscrit = k.friction * std::fabs(fn);
+  const T ft2 = ftx * ftx + fty * fty + ftz * ftz;
   const bool slip = ft2 > fscrit * fscrit;
-  const double sc = fscrit / std::sqrt(ft2);
-  const double sftx = ftx * sc, sfty = fty * sc, sftz = ftz * sc;
-  const double inv_kt = 1.0 / kt;
+  const T sc = fscrit / std::sqrt(ft2);
+  const T sftx = ftx * sc, sfty = fty * sc, sftz = ftz * sc;
+  const T inv_kt = T(1) / kt;
   hx = slip ? -(sftx + eta_t * vtx) * inv_kt : hx;
   hy = slip ? -(sfty + eta_t * vty) * inv_kt : hy;
   hz = slip ? -(sftz + eta_t * vtz) * inv_kt : hz;
   ftx = slip ? sftx : ftx;
   fty = slip ? sfty : fty;
   ftz = slip ? sftz : ftz;
-  ContactOutput out;
+  ContactOutputT<T> out;
   out.hx = hx;
   out.hy = hy;
   out.hz = hz;
@@ -145,6 +160,11 @@ struct ContactOutput {
   out.cz = c.nx * fty - c.ny * ftx;
   out.fn = fn;
   return out;
+}
+
+// The double-precision step (the reference model).
+[[gnu::always_inline]] inline ContactOutput hertz_mindlin(const ContactConstants& k, const ContactInput& c, double dt) {
+  return hertz_mindlin_t<double>(k, c, dt);
 }
 
 // The same, with the history h[3] updated in place (for single contacts and tests).

@@ -81,12 +81,30 @@ Engine::Engine(const SimConfig& cfg, const Checkpoint& cp) : cfg_(cfg) {
     nl_.hy[k] = cp.pair_history[3 * k + 1];
     nl_.hz[k] = cp.pair_history[3 * k + 2];
   }
+  if (cfg_.dimension == Dimension::Strict2D) flatten_to_plane();
   rebuild();
   // Forces and torques of the last step come from the checkpoint (velocity Verlet needs them),
   // but the per-pair slots are refreshed so snapshots see the contacts.
   const Particles saved = p_;
   refresh_forces();
   p_ = saved;
+}
+
+// A quasi-2D state continued in the strict 2D model (the fidelity ladder starts every rung from
+// the reference's packing): centres onto the mid-plane z = depth/2, no z motion, spin about z
+// only, and the z components of every history and force dropped; the front/back walls' go.
+void Engine::flatten_to_plane() {
+  const double z_mid = 0.5 * cfg_.depth_m;
+  for (std::size_t k = 0; k < p_.size(); ++k) {
+    p_.z[k] = z_mid;
+    p_.vz[k] = p_.wx[k] = p_.wy[k] = 0.0;
+    p_.fz[k] = p_.tx[k] = p_.ty[k] = 0.0;
+    for (int slot = 0; slot < kWallSlots; ++slot) p_.wall_h[3 * slot + 2][k] = 0.0;
+    for (int slot : {kWallZLo, kWallZHi})
+      for (int c = 0; c < 3; ++c) p_.wall_h[3 * slot + c][k] = 0.0;
+    p_.wall_touch[k] &= static_cast<std::uint8_t>(~((1u << kWallZLo) | (1u << kWallZHi)));
+  }
+  for (auto& h : nl_.hz) h = 0.0;
 }
 
 // Forces at the current state without advancing the contact histories (as LAMMPS's setup

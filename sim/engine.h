@@ -46,7 +46,8 @@ class Engine {
  public:
   // Creates the particles with the protocol's init method (plug closed).
   explicit Engine(const SimConfig& cfg);
-  // Continues from a checkpoint (same config).
+  // Continues from a checkpoint (same config; a quasi-2D checkpoint given a strict 2D config is
+  // flattened onto the mid-plane, see flatten_to_plane).
   Engine(const SimConfig& cfg, const Checkpoint& cp);
 
   void step(int n = 1);                 // advance n steps
@@ -112,12 +113,17 @@ class Engine {
   std::uint64_t rng_state_ = 0;
 
   void setup_geometry();
+  void flatten_to_plane();
   void rebuild();
   void compute_forces();
-  void pair_forces();
+  void pair_forces();            // pair_forces.cpp
+  template <class T>
+  void pair_forces_t();
   void gather_pair_forces();
   void wall_forces();            // wall_forces.cpp
   void depth_wall_forces();
+  template <class T>
+  void depth_wall_forces_t();
   void edge_wall_forces();
   void settling_drag();
   bool first_half(double* max_disp2, bool finish_previous);  // integrate.cpp

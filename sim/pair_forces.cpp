@@ -20,19 +20,33 @@ namespace silo::sim {
 // and forms the contact's geometry and kinematics into small arrays on the stack (L1), the
 // second applies the contact law to them with contiguous loads only. One loop doing both needs
 // more live values than there are vector registers, and spills.
+//
+// T is the working precision of the contact law: double (the reference), or float with
+// model.precision = mixed (positions, velocities and the differences x_i - x_j stay double; the
+// overlap is formed in double and rounded once; histories are stored in double).
 namespace {
 constexpr int kPairBlock = 64;
+template <class T>
 struct alignas(64) PairBlock {
-  double nx[kPairBlock], ny[kPairBlock], nz[kPairBlock], delta[kPairBlock];
-  double vrx[kPairBlock], vry[kPairBlock], vrz[kPairBlock];
-  double wrx[kPairBlock], wry[kPairBlock], wrz[kPairBlock];
+  T nx[kPairBlock], ny[kPairBlock], nz[kPairBlock], delta[kPairBlock];
+  T vrx[kPairBlock], vry[kPairBlock], vrz[kPairBlock];
+  T wrx[kPairBlock], wry[kPairBlock], wrz[kPairBlock];
 };
 }  // namespace
 
 void Engine::pair_forces() {
+  if (cfg_.precision == Precision::Mixed)
+    pair_forces_t<float>();
+  else
+    pair_forces_t<double>();
+}
+
+template <class T>
+void Engine::pair_forces_t() {
   NeighborList& L = nl_;
-  const ContactConstants k = pair_k_;
-  const double dt = cfg_.dt_s, R = cfg_.radius_m();
+  const ContactConstantsT<T> k(pair_k_);
+  const double R = cfg_.radius_m();
+  const T dt = static_cast<T>(cfg_.dt_s), Rt = static_cast<T>(R);
   const double rsum = 2.0 * R, rsum2 = rsum * rsum;
   const std::int64_t np = static_cast<std::int64_t>(L.pair_count());
   const std::int64_t nblocks = (np + kPairBlock - 1) / kPairBlock;
@@ -48,7 +62,7 @@ void Engine::pair_forces() {
   std::uint8_t* __restrict touching = L.touching.data();
 #pragma omp parallel for schedule(static) if (n >= parallel_threshold_)
   for (std::int64_t blk = 0; blk < nblocks; ++blk) {
-    PairBlock b;
+    PairBlock<T> b;
     const std::int64_t q0 = blk * kPairBlock;
     const int m = static_cast<int>(std::min<std::int64_t>(kPairBlock, np - q0));
     // 1. geometry and kinematics; delta = 0 when not touching (every force term is then zero)
@@ -58,25 +72,26 @@ void Engine::pair_forces() {
       const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
       const double r2 = dx * dx + dy * dy + dz * dz;
       const double r = std::sqrt(r2), inv_r = 1.0 / r;
-      b.nx[l] = dx * inv_r;
-      b.ny[l] = dy * inv_r;
-      b.nz[l] = dz * inv_r;
-      b.delta[l] = r2 < rsum2 ? rsum - r : 0.0;
-      b.vrx[l] = vx[i] - vx[j];
-      b.vry[l] = vy[i] - vy[j];
-      b.vrz[l] = vz[i] - vz[j];
-      b.wrx[l] = R * (wx[i] + wx[j]);
-      b.wry[l] = R * (wy[i] + wy[j]);
-      b.wrz[l] = R * (wz[i] + wz[j]);
+      b.nx[l] = static_cast<T>(dx * inv_r);
+      b.ny[l] = static_cast<T>(dy * inv_r);
+      b.nz[l] = static_cast<T>(dz * inv_r);
+      b.delta[l] = static_cast<T>(r2 < rsum2 ? rsum - r : 0.0);
+      b.vrx[l] = static_cast<T>(vx[i] - vx[j]);
+      b.vry[l] = static_cast<T>(vy[i] - vy[j]);
+      b.vrz[l] = static_cast<T>(vz[i] - vz[j]);
+      b.wrx[l] = static_cast<T>(R * (wx[i] + wx[j]));
+      b.wry[l] = static_cast<T>(R * (wy[i] + wy[j]));
+      b.wrz[l] = static_cast<T>(R * (wz[i] + wz[j]));
     }
     // 2. the contact law
 #pragma omp simd
     for (int l = 0; l < m; ++l) {
       const std::int64_t q = q0 + l;
-      const bool touch = b.delta[l] > 0.0;
-      const ContactInput c{b.nx[l],  b.ny[l],  b.nz[l],  b.delta[l], b.vrx[l], b.vry[l], b.vrz[l],
-                           b.wrx[l], b.wry[l], b.wrz[l], hx[q],      hy[q],      hz[q]};
-      const ContactOutput o = hertz_mindlin(k, c, dt);
+      const bool touch = b.delta[l] > T(0);
+      const ContactInputT<T> c{b.nx[l],  b.ny[l],  b.nz[l],  b.delta[l],           b.vrx[l],
+                               b.vry[l], b.vrz[l], b.wrx[l], b.wry[l],             b.wrz[l],
+                               static_cast<T>(hx[q]), static_cast<T>(hy[q]), static_cast<T>(hz[q])};
+      const ContactOutputT<T> o = hertz_mindlin_t<T>(k, c, dt);
       // Not touching: no force, and the history is dropped.
       hx[q] = touch ? o.hx : 0.0;
       hy[q] = touch ? o.hy : 0.0;
@@ -84,15 +99,18 @@ void Engine::pair_forces() {
       fx[q] = touch ? o.fx : 0.0;
       fy[q] = touch ? o.fy : 0.0;
       fz[q] = touch ? o.fz : 0.0;
-      const double arm = R - 0.5 * c.delta;
+      const T arm = Rt - T(0.5) * c.delta;
       tx[q] = touch ? -(arm * o.cx) : 0.0;
       ty[q] = touch ? -(arm * o.cy) : 0.0;
       tz[q] = touch ? -(arm * o.cz) : 0.0;
-      half_delta[q] = 0.5 * c.delta;
+      half_delta[q] = T(0.5) * c.delta;
       touching[q] = touch;
     }
   }
 }
+
+template void Engine::pair_forces_t<double>();
+template void Engine::pair_forces_t<float>();
 
 // Per particle, in partner-tag order:  F_i = m g + sum_pairs (+-F_pair),  T_i = sum_pairs T_pair
 // (the torque term has the same sign for both bodies of a pair).

@@ -59,8 +59,6 @@ std::vector<ConfigIssue> validate(const SimConfig& c) {
   range("protocol.settle_ke_j", c.settle_ke_per_particle_j, 0, 1e12, true, "must be > 0 J");
   range("time.dt_contact_fraction", c.dt_contact_fraction, 0, 0.2, true, "must be in (0, 0.2] (0.02 = 50 steps per collision)");
   range("run.threads", c.threads, 0, 1024, false, "must be 0 (all cores) or a positive count");
-  if (c.precision == Precision::Mixed)
-    out.push_back({"model.precision", "\"mixed\"", "only \"double\" is implemented so far (the mixed-precision rung is planned, issue 6)"});
   if (out.empty()) {
     const double limit = Engine::max_stable_dt_s(c);
     if (!(c.dt_s > 0) || c.dt_s > limit)

@@ -25,9 +25,20 @@ void Engine::wall_forces() {
 
 // Front (z = 0) and back (z = depth) walls, nearer one per particle:
 //   delta = R - z, n = +z   (z < depth/2)     delta = R - (depth - z), n = -z   (otherwise)
+// T: the working precision of the contact law (float with model.precision = mixed; the gap to
+// the wall is formed in double and rounded once).
 void Engine::depth_wall_forces() {
-  const ContactConstants k = wall_k_;
-  const double dt = cfg_.dt_s, R = cfg_.radius_m(), depth = geom_.depth, mid = 0.5 * geom_.depth;
+  if (cfg_.precision == Precision::Mixed)
+    depth_wall_forces_t<float>();
+  else
+    depth_wall_forces_t<double>();
+}
+
+template <class T>
+void Engine::depth_wall_forces_t() {
+  const ContactConstantsT<T> k(wall_k_);
+  const double R = cfg_.radius_m(), depth = geom_.depth, mid = 0.5 * geom_.depth;
+  const T dt = static_cast<T>(cfg_.dt_s), Rt = static_cast<T>(R);
   const int n = static_cast<int>(p_.size());
   Particles& p = p_;
   const double* __restrict z = p.z.data();
@@ -46,20 +57,26 @@ void Engine::depth_wall_forces() {
     const bool lo = z[i] < mid;
     const double delta = lo ? R - z[i] : R - (depth - z[i]);
     const bool touch = delta > 0.0;
-    const ContactInput c{0.0, 0.0, lo ? 1.0 : -1.0, touch ? delta : 0.0, vx[i], vy[i], vz[i], R * wx[i], R * wy[i], R * wz[i],
-                         lo ? lo_x[i] : hi_x[i], lo ? lo_y[i] : hi_y[i], lo ? lo_z[i] : hi_z[i]};
-    const ContactOutput o = hertz_mindlin(k, c, dt);
-    const double kx = touch ? o.hx : 0.0, ky = touch ? o.hy : 0.0, kz = touch ? o.hz : 0.0;
+    const ContactInputT<T> c{T(0), T(0), lo ? T(1) : T(-1), static_cast<T>(touch ? delta : 0.0),
+                             static_cast<T>(vx[i]), static_cast<T>(vy[i]), static_cast<T>(vz[i]),
+                             Rt * static_cast<T>(wx[i]), Rt * static_cast<T>(wy[i]), Rt * static_cast<T>(wz[i]),
+                             static_cast<T>(lo ? lo_x[i] : hi_x[i]), static_cast<T>(lo ? lo_y[i] : hi_y[i]),
+                             static_cast<T>(lo ? lo_z[i] : hi_z[i])};
+    const ContactOutputT<T> o = hertz_mindlin_t<T>(k, c, dt);
+    const double kx = touch ? o.hx : T(0), ky = touch ? o.hy : T(0), kz = touch ? o.hz : T(0);
     lo_x[i] = lo ? kx : 0.0; lo_y[i] = lo ? ky : 0.0; lo_z[i] = lo ? kz : 0.0;
     hi_x[i] = lo ? 0.0 : kx; hi_y[i] = lo ? 0.0 : ky; hi_z[i] = lo ? 0.0 : kz;
     fx[i] += touch ? o.fx : 0.0;
     fy[i] += touch ? o.fy : 0.0;
     fz[i] += touch ? o.fz : 0.0;
-    tx[i] -= touch ? R * o.cx : 0.0;
-    ty[i] -= touch ? R * o.cy : 0.0;
-    tz[i] -= touch ? R * o.cz : 0.0;
+    tx[i] -= touch ? Rt * o.cx : T(0);
+    ty[i] -= touch ? Rt * o.cy : T(0);
+    tz[i] -= touch ? Rt * o.cz : T(0);
   }
 }
+
+template void Engine::depth_wall_forces_t<double>();
+template void Engine::depth_wall_forces_t<float>();
 
 // Side walls x = 0 and x = W, and the bottom (closest point: floor, outlet corner, or the plug).
 void Engine::edge_wall_forces() {

@@ -52,10 +52,10 @@ TEST(Validate, TimeStepBeyondStabilityLimitNamesTheLimit) {
   EXPECT_NE(m.find("time.dt_s = 0.0002: must be > 0 and at most the stability limit 0.00017"), std::string::npos) << m;
 }
 
-TEST(Validate, UnimplementedPrecisionIsRefusedNotIgnored) {
+TEST(Validate, MixedPrecisionIsAccepted) {
   SimConfig c;
   c.precision = Precision::Mixed;
-  EXPECT_NE(issues_of(c).find("model.precision = \"mixed\": only \"double\" is implemented"), std::string::npos);
+  EXPECT_TRUE(validate(c).empty()) << issues_of(c);
 }
 
 TEST(Validate, SeveralProblemsAreAllReported) {
