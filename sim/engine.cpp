@@ -177,10 +177,9 @@ void Engine::step(int n) {
     auto t2 = Clock::now();
     times_.neighbours_s += std::chrono::duration<double>(t2 - t1).count();
     pair_forces();
-    gather_pair_forces();
     auto t3 = Clock::now();
     times_.contacts_s += std::chrono::duration<double>(t3 - t2).count();
-    wall_forces();
+    particle_forces();
     auto t4 = Clock::now();
     times_.walls_s += std::chrono::duration<double>(t4 - t3).count();
     if (s == n - 1) second_half();
@@ -197,8 +196,7 @@ void Engine::step(int n) {
 
 void Engine::compute_forces() {
   pair_forces();
-  gather_pair_forces();
-  wall_forces();
+  particle_forces();
 }
 
 // Remove particles below the exit plane, re-sort for locality now and then, rebuild the list.

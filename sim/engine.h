@@ -119,13 +119,12 @@ class Engine {
   void pair_forces();            // pair_forces.cpp
   template <class T>
   void pair_forces_t();
-  void gather_pair_forces();
-  void wall_forces();            // wall_forces.cpp
-  void depth_wall_forces();
+  void particle_forces();        // wall_forces.cpp: per particle, in blocks [begin, end):
+  void gather_pair_forces(int begin, int end);  //   gravity + the pair slots (pair_forces.cpp)
   template <class T>
-  void depth_wall_forces_t();
-  void edge_wall_forces();
-  void settling_drag();
+  void depth_wall_forces(int begin, int end);   //   front and back walls
+  void edge_wall_forces(int begin, int end);    //   side walls, bottom, outlet corners, plug
+  void settling_drag(int begin, int end);       //   the temporary drag
   bool first_half(double* max_disp2, bool finish_previous);  // integrate.cpp
   template <bool Planar, bool Twice>
   bool kick_drift(double* max_disp2);  // true if a particle crossed the exit plane

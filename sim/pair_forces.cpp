@@ -114,17 +114,15 @@ template void Engine::pair_forces_t<float>();
 
 // Per particle, in partner-tag order:  F_i = m g + sum_pairs (+-F_pair),  T_i = sum_pairs T_pair
 // (the torque term has the same sign for both bodies of a pair).
-void Engine::gather_pair_forces() {
+void Engine::gather_pair_forces(int begin, int end) {
   const NeighborList& L = nl_;
   Particles& p = p_;
-  const int n = static_cast<int>(p_.size());
   const double weight = -p_.mass.front() * gravity_;
   const std::int32_t* __restrict start = L.gather_start.data();
   const std::int32_t* __restrict entries = L.gather_entry.data();
   const double* __restrict pfx = L.pfx.data(); const double* __restrict pfy = L.pfy.data(); const double* __restrict pfz = L.pfz.data();
   const double* __restrict ptx = L.ptx.data(); const double* __restrict pty = L.pty.data(); const double* __restrict ptz = L.ptz.data();
-#pragma omp parallel for schedule(static) if (n >= parallel_threshold_)
-  for (int i = 0; i < n; ++i) {
+  for (int i = begin; i < end; ++i) {
     double fx = 0.0, fy = weight, fz = 0.0, tx = 0.0, ty = 0.0, tz = 0.0;
     for (int e = start[i]; e < start[i + 1]; ++e) {
       const int entry = entries[e];

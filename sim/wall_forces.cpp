@@ -11,35 +11,45 @@
 // - the side walls and the bottom (with the outlet corners and the plug): a few percent of the
 //   spheres, found by a cheap test; a bit per slot in wall_touch says which hold a history.
 // Then the temporary settling drag F -= c m v, T -= c I w.
+#include <algorithm>
 #include <cmath>
 
 #include "sim/engine.h"
 
 namespace silo::sim {
 
-void Engine::wall_forces() {
-  if (geom_.has_depth_walls) depth_wall_forces();
-  edge_wall_forces();
-  if (settle_damping_ > 0.0) settling_drag();
+// The per-particle pass, in blocks of particles so that each block's forces stay in L1 between
+// the sum of its pair slots, its walls and the drag, and so that a step has one synchronisation
+// point fewer per phase (each parallel loop ends in a barrier, costly on a loaded machine).
+void Engine::particle_forces() {
+  const int n = static_cast<int>(p_.size());
+  constexpr int kBlock = 256;
+  const int nblocks = (n + kBlock - 1) / kBlock;
+  const bool mixed = cfg_.precision == Precision::Mixed, depth = geom_.has_depth_walls, drag = settle_damping_ > 0.0;
+#pragma omp parallel for schedule(static) if (n >= parallel_threshold_)
+  for (int blk = 0; blk < nblocks; ++blk) {
+    const int b = blk * kBlock, e = std::min(n, b + kBlock);
+    gather_pair_forces(b, e);
+    if (depth) {
+      if (mixed)
+        depth_wall_forces<float>(b, e);
+      else
+        depth_wall_forces<double>(b, e);
+    }
+    edge_wall_forces(b, e);
+    if (drag) settling_drag(b, e);
+  }
 }
 
 // Front (z = 0) and back (z = depth) walls, nearer one per particle:
 //   delta = R - z, n = +z   (z < depth/2)     delta = R - (depth - z), n = -z   (otherwise)
 // T: the working precision of the contact law (float with model.precision = mixed; the gap to
 // the wall is formed in double and rounded once).
-void Engine::depth_wall_forces() {
-  if (cfg_.precision == Precision::Mixed)
-    depth_wall_forces_t<float>();
-  else
-    depth_wall_forces_t<double>();
-}
-
 template <class T>
-void Engine::depth_wall_forces_t() {
+void Engine::depth_wall_forces(int begin, int end) {
   const ContactConstantsT<T> k(wall_k_);
   const double R = cfg_.radius_m(), depth = geom_.depth, mid = 0.5 * geom_.depth;
   const T dt = static_cast<T>(cfg_.dt_s), Rt = static_cast<T>(R);
-  const int n = static_cast<int>(p_.size());
   Particles& p = p_;
   const double* __restrict z = p.z.data();
   const double* __restrict vx = p.vx.data(); const double* __restrict vy = p.vy.data(); const double* __restrict vz = p.vz.data();
@@ -52,8 +62,8 @@ void Engine::depth_wall_forces_t() {
   double* __restrict hi_x = p.wall_h[3 * kWallZHi].data();
   double* __restrict hi_y = p.wall_h[3 * kWallZHi + 1].data();
   double* __restrict hi_z = p.wall_h[3 * kWallZHi + 2].data();
-#pragma omp parallel for simd schedule(static) if (n >= parallel_threshold_)
-  for (int i = 0; i < n; ++i) {
+#pragma omp simd
+  for (int i = begin; i < end; ++i) {
     const bool lo = z[i] < mid;
     const double delta = lo ? R - z[i] : R - (depth - z[i]);
     const bool touch = delta > 0.0;
@@ -75,19 +85,17 @@ void Engine::depth_wall_forces_t() {
   }
 }
 
-template void Engine::depth_wall_forces_t<double>();
-template void Engine::depth_wall_forces_t<float>();
+template void Engine::depth_wall_forces<double>(int, int);
+template void Engine::depth_wall_forces<float>(int, int);
 
 // Side walls x = 0 and x = W, and the bottom (closest point: floor, outlet corner, or the plug).
-void Engine::edge_wall_forces() {
+void Engine::edge_wall_forces(int begin, int end) {
   Particles& p = p_;
   const SiloGeometry g = geom_;
   const ContactConstants k = wall_k_;
   const double dt = cfg_.dt_s, R = cfg_.radius_m();
   constexpr std::uint8_t kEdgeBits = (1u << kWallXLo) | (1u << kWallXHi) | (1u << kWallBottom);
-  const int n = static_cast<int>(p_.size());
-#pragma omp parallel for schedule(static) if (n >= parallel_threshold_)
-  for (int i = 0; i < n; ++i) {
+  for (int i = begin; i < end; ++i) {
     const double x = p.x[i], y = p.y[i];
     const double d_xlo = R - x, d_xhi = R - (g.width - x);
     const bool near_bottom = y < R;
@@ -128,13 +136,12 @@ void Engine::edge_wall_forces() {
 }
 
 // The temporary settling drag:  F -= c m v,  T -= c I w  (I = 2/5 m R^2).
-void Engine::settling_drag() {
+void Engine::settling_drag(int begin, int end) {
   Particles& p = p_;
   const double R = cfg_.radius_m(), m = p_.mass.empty() ? 0.0 : p_.mass[0], I = 0.4 * m * R * R;
   const double cm = settle_damping_ * m, ci = settle_damping_ * I;
-  const int n = static_cast<int>(p_.size());
-#pragma omp parallel for simd schedule(static) if (n >= parallel_threshold_)
-  for (int i = 0; i < n; ++i) {
+#pragma omp simd
+  for (int i = begin; i < end; ++i) {
     p.fx[i] -= cm * p.vx[i]; p.fy[i] -= cm * p.vy[i]; p.fz[i] -= cm * p.vz[i];
     p.tx[i] -= ci * p.wx[i]; p.ty[i] -= ci * p.wy[i]; p.tz[i] -= ci * p.wz[i];
   }
