@@ -117,7 +117,7 @@ class Engine {
   void rebuild();
   void compute_forces();
   void pair_forces();            // pair_forces.cpp
-  template <class T>
+  template <class T, bool Planar>
   void pair_forces_t();
   void particle_forces();        // wall_forces.cpp: per particle, in blocks [begin, end):
   void gather_pair_forces(int begin, int end);  //   gravity + the pair slots (pair_forces.cpp)

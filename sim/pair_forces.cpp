@@ -34,14 +34,17 @@ struct alignas(64) PairBlock {
 };
 }  // namespace
 
+// Planar (model.dimension = 2d): every z component (n_z, v_z, w_x, w_y, xi_z) is zero and is
+// given to the contact law as the constant 0, so the compiler drops the terms it multiplies.
 void Engine::pair_forces() {
-  if (cfg_.precision == Precision::Mixed)
-    pair_forces_t<float>();
+  const bool mixed = cfg_.precision == Precision::Mixed, planar = cfg_.dimension == Dimension::Strict2D;
+  if (mixed)
+    planar ? pair_forces_t<float, true>() : pair_forces_t<float, false>();
   else
-    pair_forces_t<double>();
+    planar ? pair_forces_t<double, true>() : pair_forces_t<double, false>();
 }
 
-template <class T>
+template <class T, bool Planar>
 void Engine::pair_forces_t() {
   NeighborList& L = nl_;
   const ContactConstantsT<T> k(pair_k_);
@@ -88,9 +91,20 @@ void Engine::pair_forces_t() {
     for (int l = 0; l < m; ++l) {
       const std::int64_t q = q0 + l;
       const bool touch = b.delta[l] > T(0);
-      const ContactInputT<T> c{b.nx[l],  b.ny[l],  b.nz[l],  b.delta[l],           b.vrx[l],
-                               b.vry[l], b.vrz[l], b.wrx[l], b.wry[l],             b.wrz[l],
-                               static_cast<T>(hx[q]), static_cast<T>(hy[q]), static_cast<T>(hz[q])};
+      const T zero(0);
+      const ContactInputT<T> c{b.nx[l],
+                               b.ny[l],
+                               Planar ? zero : b.nz[l],
+                               b.delta[l],
+                               b.vrx[l],
+                               b.vry[l],
+                               Planar ? zero : b.vrz[l],
+                               Planar ? zero : b.wrx[l],
+                               Planar ? zero : b.wry[l],
+                               b.wrz[l],
+                               static_cast<T>(hx[q]),
+                               static_cast<T>(hy[q]),
+                               Planar ? zero : static_cast<T>(hz[q])};
       const ContactOutputT<T> o = hertz_mindlin_t<T>(k, c, dt);
       // Not touching: no force, and the history is dropped.
       hx[q] = touch ? o.hx : 0.0;
@@ -109,8 +123,10 @@ void Engine::pair_forces_t() {
   }
 }
 
-template void Engine::pair_forces_t<double>();
-template void Engine::pair_forces_t<float>();
+template void Engine::pair_forces_t<double, false>();
+template void Engine::pair_forces_t<double, true>();
+template void Engine::pair_forces_t<float, false>();
+template void Engine::pair_forces_t<float, true>();
 
 // Per particle, in partner-tag order:  F_i = m g + sum_pairs (+-F_pair),  T_i = sum_pairs T_pair
 // (the torque term has the same sign for both bodies of a pair).
