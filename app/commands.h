@@ -28,8 +28,18 @@ struct BenchOptions {
   std::string export_lammps;           // --export-lammps FILE
 };
 
+struct AccuracyOptions {
+  std::string scene;                   // empty = built-in default
+  std::vector<std::string> sets;       // --set key=value (applied to the reference and every rung)
+  std::string rungs;                   // --rungs a,b,c (empty = all; the reference always runs)
+  double drain_s = -1;                 // --drain S (< 0 = the scene's protocol.drain_time_s)
+  std::string out;                     // --out DIR (empty = runs/accuracy-<scene name>)
+  bool json = false;                   // --json
+};
+
 int run_command(const GlobalOptions& g, const RunOptions& o);
 int bench_command(const GlobalOptions& g, const BenchOptions& o);
+int accuracy_command(const GlobalOptions& g, const AccuracyOptions& o);
 int analyze_command(const GlobalOptions& g, const std::string& file, bool json);
 int render_command(const GlobalOptions& g, const std::string& file, const std::string& out);
 int gui_command(const GlobalOptions& g, const std::string& scene, const std::vector<std::string>& sets,

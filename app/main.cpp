@@ -1,4 +1,4 @@
-// silo: the command line. Subcommands run, bench, analyze, render, gui (docs/DESIGN.md).
+// silo: the command line. Subcommands run, bench, accuracy, analyze, render, gui (docs/DESIGN.md).
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -43,6 +43,18 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--export-lammps", bench.export_lammps, "write the settled packing as a LAMMPS data file");
   bench_cmd->add_flag("-q,--quiet", g.quiet, "no progress output");
 
+  AccuracyOptions acc;
+  auto* acc_cmd = cli.add_subcommand("accuracy", "speed against error of the fidelity rungs (2d, mixed, contact dt) on one scene");
+  acc_cmd->add_option("scene", acc.scene, "scene file (TOML); none = the built-in default");
+  acc_cmd->add_option("--set", acc.sets, "override a scene key for the reference and every rung: --set key=value");
+  acc_cmd->add_option("--rungs", acc.rungs,
+                      "comma-separated rungs (reference,replica,contact_dt,2d,mixed,contact_dt+mixed,all); none = all");
+  acc_cmd->add_option("--drain", acc.drain_s, "simulated seconds of drain per rung (default: the scene's protocol.drain_time_s)")
+      ->check(CLI::PositiveNumber);
+  acc_cmd->add_option("--out", acc.out, "output folder for accuracy.json and accuracy.png (default: runs/accuracy-<scene name>)");
+  acc_cmd->add_flag("--json", acc.json, "print the JSON instead of the table");
+  acc_cmd->add_flag("-q,--quiet", g.quiet, "no progress output");
+
   std::string file, out_dir = "runs/render";
   bool json = false;
   auto* analyze_cmd = cli.add_subcommand("analyze", "recompute waves and discharge from a stored run (HDF5)");
@@ -72,6 +84,7 @@ int main(int argc, char** argv) {
       return run_command(g, run);
     }
     if (bench_cmd->parsed()) return bench_command(g, bench);
+    if (acc_cmd->parsed()) return accuracy_command(g, acc);
     if (analyze_cmd->parsed()) return analyze_command(g, file, json);
     if (render_cmd->parsed()) return render_command(g, file, out_dir);
     if (gui_cmd->parsed()) return gui_command(g, gui_scene, gui_sets, gui_script);

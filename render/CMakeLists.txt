@@ -19,7 +19,8 @@ add_library(silo_render STATIC
   frame_renderer.cpp
   png_io.cpp
   mp4_writer.cpp
-  run_sink.cpp)
+  run_sink.cpp
+  scatter_plot.cpp)
 target_include_directories(silo_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_include_directories(silo_render PRIVATE ${SILO_OSMESA_INCLUDE_DIR})
 # Order matters: libOSMesa first so the executable's DT_NEEDED lists it before VTK's glvnd libraries,

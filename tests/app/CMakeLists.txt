@@ -43,7 +43,7 @@ endif()
 # Scene files and the command line (lead's): unit tests of the scene reader, and end-to-end runs of
 # the silo binary on a tiny scene (tests/app/scenes/tiny.toml, a few seconds each).
 if(TARGET silo)
-  add_executable(test_app_cli scene_file_test.cpp cli_test.cpp cli_files_test.cpp
+  add_executable(test_app_cli scene_file_test.cpp cli_test.cpp cli_files_test.cpp accuracy_cli_test.cpp
                  ${PROJECT_SOURCE_DIR}/tests/render/image_compare.cpp)
   target_include_directories(test_app_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests/render)
   target_link_libraries(test_app_cli PRIVATE silo_app HDF5::HDF5 GTest::gtest_main)
@@ -60,6 +60,13 @@ if(TARGET silo AND SILO_XVFB_RUN)
                    ${CMAKE_CURRENT_SOURCE_DIR}/scenes/tiny.toml ${CMAKE_CURRENT_BINARY_DIR}/gui_export.png)
   set_tests_properties(app_gui_scripted_run PROPERTIES LABELS app TIMEOUT 120
                        ENVIRONMENT "OMP_WAIT_POLICY=passive;SILO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/gui-cache")
+endif()
+
+# silo accuracy's metrics, rung table and plot geometry (no engine run; milliseconds).
+if(TARGET silo_app)
+  add_executable(test_app_accuracy accuracy_test.cpp)
+  target_link_libraries(test_app_accuracy PRIVATE silo_app GTest::gtest_main)
+  gtest_discover_tests(test_app_accuracy PROPERTIES LABELS app DISCOVERY_TIMEOUT 30)
 endif()
 
 # Issue 3 end to end (analysis lead's): a small real run whose fronts and two speed estimators are checked
