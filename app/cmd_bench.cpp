@@ -1,6 +1,7 @@
 // silo bench: throughput of the flow phase of a settled scene, in particle-steps per second,
 // with the time per named phase and the cost of spacetime sampling at the default interval.
 #include <nlohmann/json.hpp>
+#include <sys/resource.h>
 
 #include <chrono>
 #include <cstdio>
@@ -14,6 +15,14 @@
 #include "app/scene_file.h"
 
 namespace silo::app {
+namespace {
+// Peak resident memory of the process so far (getrusage reports kilobytes on Linux).
+double peak_rss_bytes() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return 1024.0 * static_cast<double>(u.ru_maxrss);
+}
+}  // namespace
 
 int bench_command(const GlobalOptions& g, const BenchOptions& o) {
   Scene scene = load_scene(o.scene, o.sets);
@@ -66,6 +75,8 @@ int bench_command(const GlobalOptions& g, const BenchOptions& o) {
         {"wall_s", sampling_s},
         {"fraction_of_step_time", sampling_s / step_wall}}},
       {"settled_from_cache", prep.from_cache},
+      {"peak_rss_bytes", peak_rss_bytes()},
+      {"peak_rss_bytes_per_particle", peak_rss_bytes() / static_cast<double>(std::max<std::size_t>(1, e.particle_count()))},
       {"discharged", e.exits().size()},
   };
   if (o.json) {
@@ -82,6 +93,8 @@ int bench_command(const GlobalOptions& g, const BenchOptions& o) {
   row("walls", t.walls_s);
   row("integration", t.integration_s);
   row("checks", t.checks_s);
+  std::printf("  memory        %.0f MB peak (%.0f bytes per particle)\n", peak_rss_bytes() / 1e6,
+              peak_rss_bytes() / static_cast<double>(std::max<std::size_t>(1, e.particle_count())));
   std::printf("  sampling      %8.3f s  %5.1f%% of step time (every %d steps = %.2g s)\n", sampling_s, 100 * sampling_s / step_wall,
               sample_every, sample_every * scene.sim.dt_s);
   return 0;

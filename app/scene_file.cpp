@@ -140,7 +140,16 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     buf << f.rdbuf();
     s = parse_scene_text(buf.str(), path);
   }
-  for (const auto& o : overrides) apply_override(s, o);
+  // A time step given on the command line is the step to use: it switches the scene's rule to
+  // "fixed" unless the same command line also names a rule.
+  bool sets_dt = false, sets_rule = false;
+  for (const auto& o : overrides) {
+    apply_override(s, o);
+    const std::string key = resolve_alias(o.substr(0, o.find('=')));
+    sets_dt = sets_dt || key == "time.dt_s";
+    sets_rule = sets_rule || key == "time.dt_rule";
+  }
+  if (sets_dt && !sets_rule) s.sim.dt_rule = sim::TimeStepRule::Fixed;
   sim::apply_time_step_rule(s.sim);
   validate_scene(s);
   return s;

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "app/scene_file.h"
+#include "sim/time_step.h"
 #include "app/scene_keys.h"
 
 namespace silo::app {
@@ -111,3 +112,17 @@ TEST(SceneFile, SetWithoutEqualsSignExplainsTheForm) {
 
 }  // namespace
 }  // namespace silo::app
+
+// The built-in default scene takes its step from the contact rule; a time step given with --set
+// is used as given (the rule switches to "fixed"), unless the rule is named too.
+TEST(SceneFile, TimeStepRuleAndAnExplicitStep) {
+  const silo::app::Scene d = silo::app::load_scene("");
+  EXPECT_EQ(d.sim.dt_rule, silo::sim::TimeStepRule::Contact);
+  EXPECT_NEAR(d.sim.dt_s, silo::sim::contact_rule_dt_s(d.sim), 1e-15);
+  EXPECT_GT(d.sim.dt_s, 1e-4);
+  const silo::app::Scene f = silo::app::load_scene("", {"dt=2e-4"});
+  EXPECT_EQ(f.sim.dt_rule, silo::sim::TimeStepRule::Fixed);
+  EXPECT_EQ(f.sim.dt_s, 2e-4);
+  const silo::app::Scene c = silo::app::load_scene("", {"dt=2e-4", "time.dt_rule=contact"});
+  EXPECT_EQ(c.sim.dt_s, d.sim.dt_s);
+}
