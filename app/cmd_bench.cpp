@@ -89,8 +89,8 @@ int bench_command(const GlobalOptions& g, const BenchOptions& o) {
   const double tot = t.total();
   auto row = [&](const char* name, double s) { std::printf("  %-13s %8.3f s  %5.1f%%\n", name, s, 100 * s / tot); };
   row("neighbours", t.neighbours_s);
-  row("contacts", t.contacts_s);
-  row("walls", t.walls_s);
+  row("pairs", t.contacts_s);           // the pair kernel (JSON key "contacts")
+  row("sums+walls", t.walls_s);        // per-particle pass: pair sums, walls, drag (JSON key "walls")
   row("integration", t.integration_s);
   row("checks", t.checks_s);
   std::printf("  memory        %.0f MB peak (%.0f bytes per particle)\n", peak_rss_bytes() / 1e6,
