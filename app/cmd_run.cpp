@@ -43,6 +43,17 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr double kDataFrameInterval_s = 0.05;  // data-only frames carry columns and exits at least this often
 
+// When a run fails on a step taken from the contact rule, say so and how to take a smaller one.
+std::string time_step_hint(const sim::SimConfig& c) {
+  if (c.dt_rule != sim::TimeStepRule::Contact) return "";
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                " (the time step %.3g s came from time.dt_rule = \"contact\" with time.dt_contact_fraction = %g; a smaller"
+                " fraction, or --set time.dt_rule=fixed with time.dt_s, may carry this case)",
+                c.dt_s, c.dt_contact_fraction);
+  return buf;
+}
+
 // Step numbers (after the opening) at which frames are drawn: k * frame_interval and frame_times_s.
 std::vector<std::int64_t> frame_steps(const Scene& s) {
   std::vector<std::int64_t> out;
@@ -107,7 +118,11 @@ int run_command(const GlobalOptions& g, const RunOptions& o) {
     prep.engine = std::make_unique<sim::Engine>(scene.sim, resume->checkpoint);
     rec.resumed_from_step = resume->checkpoint.step;
   } else {
-    prep = prepare_settled(scene.sim, progress, !g.no_cache);
+    try {
+      prep = prepare_settled(scene.sim, progress, !g.no_cache);
+    } catch (const sim::SimError& err) {
+      throw sim::SimError(std::string("while settling: ") + err.what() + time_step_hint(scene.sim));
+    }
   }
   sim::Engine& e = *prep.engine;
   rec.settle = prep.settle;
@@ -218,7 +233,7 @@ int run_command(const GlobalOptions& g, const RunOptions& o) {
     const bool draw_last = next_draw < draws.size() && draws[next_draw] <= step;
     publish(draw_last || pipeline::stop_requested(), true);
   } catch (const sim::SimError& err) {
-    rec.error = err.what();
+    rec.error = err.what() + time_step_hint(scene.sim);
     progress.message(std::string("error: ") + err.what());
     publish(true, true);  // keep the state at the failure
   }
