@@ -73,4 +73,24 @@ struct DrawList {
   void clear_overlays() { lines.clear(); texts.clear(); }
 };
 
+// The ink of axes and labels.
+inline constexpr Rgb8 kTextInk{20, 20, 20};
+
+// One text item onto the list (the frame builder's labels and the plots' share it).
+inline void add_text(DrawList* d, std::string s, double x, double y, double size_px, HAlign h, VAlign v,
+                     double angle_deg = 0, Rgb8 color = kTextInk, bool bold = false, bool background = false) {
+  TextItem t;
+  t.text = std::move(s);
+  t.x = x;
+  t.y = y;
+  t.size_px = size_px;
+  t.halign = h;
+  t.valign = v;
+  t.angle_deg = angle_deg;
+  t.color = color;
+  t.bold = bold;
+  t.background = background;
+  d->texts.push_back(std::move(t));
+}
+
 }  // namespace silo::render

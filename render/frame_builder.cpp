@@ -30,21 +30,6 @@ void add_line(DrawList* d, double x0, double y0, double x1, double y1, Rgb8 c, i
   d->lines.push_back({x0, y0, x1, y1, c, w});
 }
 
-void add_text(DrawList* d, std::string s, double x, double y, double size, HAlign h, VAlign v,
-              double angle = 0, Rgb8 c = kInk, bool bold = false, bool bg = false) {
-  TextItem t;
-  t.text = std::move(s);
-  t.x = x;
-  t.y = y;
-  t.size_px = size;
-  t.halign = h;
-  t.valign = v;
-  t.angle_deg = angle;
-  t.color = c;
-  t.bold = bold;
-  t.background = bg;
-  d->texts.push_back(std::move(t));
-}
 
 void add_frame(DrawList* d, const PixelRect& r, Rgb8 c, int w) {
   add_line(d, r.x0, r.y0, r.x1, r.y0, c, w);

@@ -21,17 +21,7 @@ constexpr Rgb8 kWhite{255, 255, 255};
 void line(DrawList* d, double x0, double y0, double x1, double y1, Rgb8 c, int w = 1) { d->lines.push_back({x0, y0, x1, y1, c, w}); }
 
 void text(DrawList* d, std::string s, double x, double y, double size, HAlign h, VAlign v, double angle = 0, bool bold = false) {
-  TextItem t;
-  t.text = std::move(s);
-  t.x = x;
-  t.y = y;
-  t.size_px = size;
-  t.halign = h;
-  t.valign = v;
-  t.angle_deg = angle;
-  t.color = kInk;
-  t.bold = bold;
-  d->texts.push_back(std::move(t));
+  add_text(d, std::move(s), x, y, size, h, v, angle, kInk, bold);
 }
 
 // A dashed horizontal line from x0 to x1 at y: dash px on, gap px off.
