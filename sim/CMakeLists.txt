@@ -21,9 +21,12 @@ target_link_libraries(silo_sim PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen)
 # so that the vector and the scalar code paths give the same bits (the determinism tests compare
 # hashes across thread counts). With SILO_SIMD (default on) the engine alone is compiled for the
 # build machine's vector units (-march=native: AVX-512 here, AVX2 or SSE elsewhere); the binary
-# is meant to run where it was built, as CI and the README's commands do.
+# is meant to run where it was built, as CI and the README's commands do. -mtune=generic: with the
+# build machine's own tuning (znver4) GCC uses the hardware gather instructions for the pair loop's
+# indexed loads, which are slow there; generic tuning loads the elements one by one and was 10 %
+# faster overall (docs/engine.md). Tuning changes no result.
 option(SILO_SIMD "Compile the engine for the build machine's vector units (-march=native)" ON)
 target_compile_options(silo_sim PRIVATE -fno-math-errno -fno-trapping-math -ffp-contract=off)
 if(SILO_SIMD AND NOT SILO_NATIVE)
-  target_compile_options(silo_sim PRIVATE -march=native)
+  target_compile_options(silo_sim PRIVATE -march=native -mtune=generic)
 endif()
