@@ -113,12 +113,11 @@ void Engine::refresh_forces() {
   const std::vector<double> hx = nl_.hx, hy = nl_.hy, hz = nl_.hz;
   std::vector<double> wh[kWallSlots * 3];
   for (int s = 0; s < kWallSlots * 3; ++s) wh[s] = p_.wall_h[s];
-  const std::vector<std::uint8_t> touching = nl_.touching, wall_touch = p_.wall_touch;
+  const std::vector<std::uint8_t> wall_touch = p_.wall_touch;
   compute_forces();
   nl_.hx = hx;
   nl_.hy = hy;
   nl_.hz = hz;
-  nl_.touching = touching;
   for (int s = 0; s < kWallSlots * 3; ++s) p_.wall_h[s] = wh[s];
   p_.wall_touch = wall_touch;
 }

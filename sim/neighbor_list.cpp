@@ -91,7 +91,6 @@ void NeighborList::build(const Particles& p, const CellGrid& grid, double cutoff
   const std::size_t np = static_cast<std::size_t>(count_[n]);
   pi.resize(np); pj.resize(np); tag_i.resize(np); tag_j.resize(np);
   hx.assign(np, 0.0); hy.assign(np, 0.0); hz.assign(np, 0.0);
-  touching.assign(np, 0);
   pfx.assign(np, 0.0); pfy.assign(np, 0.0); pfz.assign(np, 0.0);
   ptx.assign(np, 0.0); pty.assign(np, 0.0); ptz.assign(np, 0.0);
   phalf_delta.assign(np, 0.0);
@@ -110,7 +109,6 @@ void NeighborList::build(const Particles& p, const CellGrid& grid, double cutoff
           hx[k] = old_h_[3 * s];
           hy[k] = old_h_[3 * s + 1];
           hz[k] = old_h_[3 * s + 2];
-          touching[k] = 1;
           break;
         }
       ++k;

@@ -29,7 +29,6 @@ class NeighborList {
   std::vector<std::int32_t> pi, pj;
   std::vector<std::int32_t> tag_i, tag_j;         // the pair's tags (histories are keyed by them)
   std::vector<double> hx, hy, hz;                 // tangential history of the pair, m, from i's side
-  std::vector<std::uint8_t> touching;             // touching at the last force evaluation
   // Per-pair results of the last force evaluation (zero when not touching).
   std::vector<double> pfx, pfy, pfz;              // force on i, N
   std::vector<double> ptx, pty, ptz;              // torque term -(R - delta/2) (n x F_t) on both bodies, N m

@@ -62,7 +62,6 @@ void Engine::pair_forces_t() {
   double* __restrict fx = L.pfx.data(); double* __restrict fy = L.pfy.data(); double* __restrict fz = L.pfz.data();
   double* __restrict tx = L.ptx.data(); double* __restrict ty = L.pty.data(); double* __restrict tz = L.ptz.data();
   double* __restrict half_delta = L.phalf_delta.data();
-  std::uint8_t* __restrict touching = L.touching.data();
 #pragma omp parallel for schedule(static) if (n >= parallel_threshold_)
   for (std::int64_t blk = 0; blk < nblocks; ++blk) {
     PairBlock<T> b;
@@ -118,7 +117,6 @@ void Engine::pair_forces_t() {
       ty[q] = touch ? -(arm * o.cy) : 0.0;
       tz[q] = touch ? -(arm * o.cz) : 0.0;
       half_delta[q] = T(0.5) * c.delta;
-      touching[q] = touch;
     }
   }
 }
