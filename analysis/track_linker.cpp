@@ -15,51 +15,38 @@ double mean_of(const std::vector<double>& v) {
 
 bool TrackLinker::Track::line(double& a, double& b) const {
   // Least squares y = a + b τ, τ = t − t0:  b = (n Sτy − Sτ Sy) / (n Sττ − Sτ²),  a = (Sy − b Sτ) / n.
-  const double den = n * stt - st * st;
-  if (n < 2 || !(den > 1e-300)) {
+  const double den = fit.n * fit.sxx - fit.sx * fit.sx;
+  if (fit.n < 2 || !(den > 1e-300)) {
     a = last_y;
     b = 0;
     return false;
   }
-  b = (n * sty - st * sy) / den;
-  a = (sy - b * st) / n;
+  b = (fit.n * fit.sxy - fit.sx * fit.sy) / den;
+  a = (fit.sy - b * fit.sx) / fit.n;
   return true;
 }
 
 double TrackLinker::Track::speed_error() const {
   // σ_b² = [SSR / (n − 2)] / Σ(τ − τ̄)²,  SSR = Σ(y − ȳ)² − b² Σ(τ − τ̄)².
-  if (n < 3) return kNaN;
-  const double sxx = stt - st * st / n;
-  const double syy_c = syy - sy * sy / n;
-  const double sxy = sty - st * sy / n;
+  if (fit.n < 3) return kNaN;
+  const double sxx = fit.sxx - fit.sx * fit.sx / fit.n;
+  const double syy_c = fit.syy - fit.sy * fit.sy / fit.n;
+  const double sxy = fit.sxy - fit.sx * fit.sy / fit.n;
   if (!(sxx > 0)) return kNaN;
   const double b = sxy / sxx;
   const double ssr = std::max(0.0, syy_c - b * sxy);
-  return std::sqrt(ssr / (n - 2) / sxx);
+  return std::sqrt(ssr / (fit.n - 2) / sxx);
 }
 
 void TrackLinker::Track::push(double t, const Ridge& r, double strong_threshold, std::size_t max_points) {
-  if (n == 0) {
+  if (fit.n == 0) {
     t0 = t;
     first_t = t;
   }
   const double tau = t - t0, y = r.height_m;
-  n += 1;
-  st += tau;
-  sy += y;
-  stt += tau * tau;
-  sty += tau * y;
-  syy += y * y;
+  fit.add(tau, y);
   const double amp = std::abs(r.amplitude_m_per_s);
-  if (amp > 0) {
-    const double l = std::log(amp);
-    la_n += 1;
-    la_y += y;
-    la_l += l;
-    la_yy += y * y;
-    la_yl += y * l;
-    la_ll += l * l;
-  }
+  if (amp > 0) atten.add(y, std::log(amp));
   max_amp = std::max(max_amp, amp);
   if (first_amps.size() < kEndAmps) first_amps.push_back(amp);
   last_amps.push_back(amp);
@@ -85,7 +72,7 @@ void TrackLinker::Track::push(double t, const Ridge& r, double strong_threshold,
 TrackLinker::TrackLinker(const TrackerConfig& config, double bin_m) : cfg_(config), bin_m_(bin_m) {}
 
 bool TrackLinker::confirmable(const Track& tr) const {
-  if (tr.n < cfg_.min_points) return false;
+  if (tr.fit.n < cfg_.min_points) return false;
   double a, b;
   if (!tr.line(a, b) || !(b > 0) || b < cfg_.min_front_speed_m_per_s) return false;
   const double span = b * (tr.last_t - tr.first_t);
@@ -99,7 +86,7 @@ void TrackLinker::step_polarity(double t, const std::vector<Ridge>& ridges, int 
   std::vector<std::size_t> order;
   for (std::size_t i = 0; i < tracks_.size(); ++i)
     if (tracks_[i].polarity == polarity) order.push_back(i);
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return tracks_[a].n > tracks_[b].n; });
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return tracks_[a].fit.n > tracks_[b].fit.n; });
   std::vector<bool> used(ridges.size(), false);
   const double gate = cfg_.gate_bins * bin_m_;
   for (std::size_t ti : order) {
@@ -107,24 +94,24 @@ void TrackLinker::step_polarity(double t, const std::vector<Ridge>& ridges, int 
     const double elapsed = tr.missed + 1.0;  // columns since the last detection
     double lo, hi, pred;
     double a, b;
-    if (tr.n >= 2 && tr.line(a, b) && b > 0) {
+    if (tr.fit.n >= 2 && tr.line(a, b) && b > 0) {
       // Predicted height from the fitted line; a short track's speed is uncertain, so widen its gate.
       pred = a + b * (t - tr.t0);
-      const double g = gate * elapsed + (tr.n < 4 ? bin_m_ : 0.0);
+      const double g = gate * elapsed + (tr.fit.n < 4 ? bin_m_ : 0.0);
       lo = std::max(pred - g, tr.last_y - g);
       hi = pred + g;
     } else {
       // Unknown speed: anything from just below the last height up to the fastest followed speed.
       lo = tr.last_y - gate;
       hi = tr.last_y + cfg_.max_bins_per_sample * bin_m_ * elapsed + gate;
-      pred = tr.n >= 2 ? tr.last_y : 0.5 * (lo + hi);
-      if (tr.n >= 2) hi = tr.last_y + gate * elapsed + bin_m_;  // a non-rising track may only creep
+      pred = tr.fit.n >= 2 ? tr.last_y : 0.5 * (lo + hi);
+      if (tr.fit.n >= 2) hi = tr.last_y + gate * elapsed + bin_m_;  // a non-rising track may only creep
     }
     int best = -1;
     double best_d = 1e300;
     for (std::size_t k = 0; k < ridges.size(); ++k) {
       if (used[k] || ridges[k].height_m < lo || ridges[k].height_m > hi) continue;
-      const double d = std::abs(ridges[k].height_m - (tr.n >= 2 ? pred : tr.last_y));
+      const double d = std::abs(ridges[k].height_m - (tr.fit.n >= 2 ? pred : tr.last_y));
       if (d < best_d) {
         best_d = d;
         best = static_cast<int>(k);
@@ -179,16 +166,16 @@ Front TrackLinker::to_front(const Track& tr, bool live) const {
   f.birth_height_m = a + b * (tr.first_t - tr.t0);
   f.death_time_s = tr.last_t;
   f.death_height_m = a + b * (tr.last_t - tr.t0);
-  f.n_points = static_cast<int>(tr.n);
+  f.n_points = static_cast<int>(tr.fit.n);
   f.amplitude_m_per_s = tr.max_amp;
   f.birth_amplitude_m_per_s = mean_of(tr.first_amps);
   f.death_amplitude_m_per_s = mean_of(tr.last_amps);
   // ln|A| = α + β h  →  L = −1/β when β is negative by more than two standard errors.
-  const double shh = tr.la_yy - tr.la_y * tr.la_y / std::max(1.0, tr.la_n);
-  if (tr.la_n >= 4 && shh > 1e-300) {
-    const double shl = tr.la_yl - tr.la_y * tr.la_l / tr.la_n, sll = tr.la_ll - tr.la_l * tr.la_l / tr.la_n;
+  const double shh = tr.atten.sxx - tr.atten.sx * tr.atten.sx / std::max(1.0, tr.atten.n);
+  if (tr.atten.n >= 4 && shh > 1e-300) {
+    const double shl = tr.atten.sxy - tr.atten.sx * tr.atten.sy / tr.atten.n, sll = tr.atten.syy - tr.atten.sy * tr.atten.sy / tr.atten.n;
     const double beta = shl / shh;
-    const double beta_err = std::sqrt(std::max(0.0, sll - beta * shl) / (tr.la_n - 2) / shh);
+    const double beta_err = std::sqrt(std::max(0.0, sll - beta * shl) / (tr.atten.n - 2) / shh);
     if (beta < 0 && -beta > 2.0 * beta_err) f.attenuation_length_m = -1.0 / beta;
   }
   f.trajectory = tr.trajectory;

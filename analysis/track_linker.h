@@ -32,12 +32,24 @@ class TrackLinker {
   std::int64_t orphan_strong() const { return orphan_strong_; }
 
  private:
+  // Running sums of (x, y) pairs for a least-squares line y = a + b x.
+  struct LineSums {
+    double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
+    void add(double x, double y) {
+      n += 1;
+      sx += x;
+      sy += y;
+      sxx += x * x;
+      sxy += x * y;
+      syy += y * y;
+    }
+  };
   struct Track {
     int polarity = 0;
     int id = -1;                              // front id once confirmed, −1 before
     double t0 = 0;                            // time origin of the sums
-    double n = 0, st = 0, sy = 0, stt = 0, sty = 0, syy = 0;   // line-fit sums (t relative to t0)
-    double la_n = 0, la_y = 0, la_l = 0, la_yy = 0, la_yl = 0, la_ll = 0;  // ln|A| vs height sums
+    LineSums fit;                             // height against time (t relative to t0)
+    LineSums atten;                           // ln|A| against height
     double last_t = 0, last_y = 0, first_t = 0;
     double max_amp = 0;
     std::vector<double> first_amps, last_amps;  // |A| of the first / last few detections
