@@ -232,7 +232,7 @@ void Engine::rebuild() {
     order.swap(sorted);
   }
   if (removed || sort_now) p_.gather(order);
-  nl_.build(p_, grid_, cutoff_, max_tag_);
+  nl_.build(p_, grid_, cutoff_, cfg_.diameter_m, max_tag_);
 }
 
 }  // namespace silo::sim

@@ -44,7 +44,8 @@ void NeighborList::stash_histories(std::int32_t max_tag) {
   }
 }
 
-void NeighborList::build(const Particles& p, const CellGrid& grid, double cutoff, std::int32_t max_tag) {
+void NeighborList::build(const Particles& p, const CellGrid& grid, double cutoff, double touch_distance,
+                         std::int32_t max_tag) {
   stash_histories(max_tag);
   const int n = static_cast<int>(p.size());
   const int ncell = grid.nx * grid.ny;
@@ -62,9 +63,15 @@ void NeighborList::build(const Particles& p, const CellGrid& grid, double cutoff
   for (int i = 0; i < n; ++i) cell_items_[tmp_[cell_of_[i]]++] = i;
 
   // Pairs (i, j) with tag_i < tag_j and |x_i - x_j| < cutoff, found in the 3x3 block of cells.
-  // Two passes (count, then fill) so the list is the same whatever the thread count.
-  const double cut2 = cutoff * cutoff;
+  // Two passes (count, then fill) so the list is the same whatever the thread count. In each
+  // group of kOwnerGroup owners, the pairs touching now (|x_i - x_j| < touch_distance) come
+  // first, then the rest (each part in owner order): contacts change slowly, so most blocks of
+  // pairs in the second part hold no contact, and the pair kernel skips them after a look at
+  // the distances (pair_forces.cpp). Groups keep each thread's share of the work even and the
+  // pairs near their particles in memory.
+  const double cut2 = cutoff * cutoff, touch2 = touch_distance * touch_distance;
   count_.assign(n + 1, 0);
+  count_far_.assign(n + 1, 0);
   auto visit = [&](int i, auto&& emit) {
     const int c = cell_of_[i];
     const int cx = c % grid.nx, cy = c / grid.nx;
@@ -77,32 +84,51 @@ void NeighborList::build(const Particles& p, const CellGrid& grid, double cutoff
           const int j = cell_items_[s];
           if (p.tag[j] <= ti) continue;
           const double dx = xi - p.x[j], dy = yi - p.y[j], dz = zi - p.z[j];
-          if (dx * dx + dy * dy + dz * dz < cut2) emit(j);
+          const double r2 = dx * dx + dy * dy + dz * dz;
+          if (r2 < cut2) emit(j, r2 < touch2);
         }
       }
   };
 #pragma omp parallel for schedule(static) if (n >= parallel_threshold)
   for (int i = 0; i < n; ++i) {
-    int cnt = 0;
-    visit(i, [&](int) { ++cnt; });
-    count_[i + 1] = cnt;
+    int near = 0, far = 0;
+    visit(i, [&](int, bool touching) { ++(touching ? near : far); });
+    count_[i + 1] = near;
+    count_far_[i + 1] = far;
   }
-  for (int i = 0; i < n; ++i) count_[i + 1] += count_[i];
-  const std::size_t np = static_cast<std::size_t>(count_[n]);
+  // count_[i + 1], count_far_[i + 1] -> where owner i's touching and other pairs start
+  constexpr int kOwnerGroup = 2048;
+  std::size_t np = 0;
+  for (int g = 0; g < n; g += kOwnerGroup) {
+    const int g_end = std::min(n, g + kOwnerGroup);
+    for (int i = g; i < g_end; ++i) {
+      const std::int32_t near = count_[i + 1];
+      count_[i + 1] = static_cast<std::int32_t>(np);
+      np += near;
+    }
+    for (int i = g; i < g_end; ++i) {
+      const std::int32_t far = count_far_[i + 1];
+      count_far_[i + 1] = static_cast<std::int32_t>(np);
+      np += far;
+    }
+  }
   pi.resize(np); pj.resize(np); tag_i.resize(np); tag_j.resize(np);
   hx.assign(np, 0.0); hy.assign(np, 0.0); hz.assign(np, 0.0);
   pfx.assign(np, 0.0); pfy.assign(np, 0.0); pfz.assign(np, 0.0);
   ptx.assign(np, 0.0); pty.assign(np, 0.0); ptz.assign(np, 0.0);
   phalf_delta.assign(np, 0.0);
+  touching_.resize(np);
 #pragma omp parallel for schedule(static) if (n >= parallel_threshold)
   for (int i = 0; i < n; ++i) {
-    std::size_t k = count_[i];
+    std::size_t k_near = count_[i + 1], k_far = count_far_[i + 1];
     const std::int32_t ti = p.tag[i];
-    visit(i, [&](int j) {
+    visit(i, [&](int j, bool touching) {
+      const std::size_t k = touching ? k_near++ : k_far++;
       pi[k] = i;
       pj[k] = j;
       tag_i[k] = ti;
       tag_j[k] = p.tag[j];
+      touching_[k] = touching;
       // Carry the history over from the old list, looked up by tags.
       for (int s = old_start_[ti]; s < old_start_[ti + 1]; ++s)
         if (old_partner_[s] == p.tag[j]) {
@@ -111,8 +137,15 @@ void NeighborList::build(const Particles& p, const CellGrid& grid, double cutoff
           hz[k] = old_h_[3 * s + 2];
           break;
         }
-      ++k;
     });
+  }
+
+  const std::size_t nblocks = (np + kPairBlock - 1) / kPairBlock;
+  block_state.resize(nblocks);
+  for (std::size_t b = 0; b < nblocks; ++b) {
+    const auto first = touching_.begin() + b * kPairBlock;
+    const auto last = touching_.begin() + std::min(np, (b + 1) * kPairBlock);
+    block_state[b] = std::find(first, last, 1) == last ? Idle : Full;
   }
 
   // Gather index: every particle's pairs, sorted by partner tag.

@@ -42,13 +42,21 @@ class NeighborList {
   int parallel_threshold = 2048;                  // fewer particles: build on one thread
 
   // Rebuild from the current positions within `cutoff`. Histories of pairs that exist in the
-  // old list (by tag) are carried over; `max_tag` bounds the tags.
-  void build(const Particles& p, const CellGrid& grid, double cutoff, std::int32_t max_tag);
+  // old list (by tag) are carried over; `max_tag` bounds the tags. The pairs closer than
+  // `touch_distance` (in contact now) are listed first.
+  void build(const Particles& p, const CellGrid& grid, double cutoff, double touch_distance, std::int32_t max_tag);
   std::size_t pair_count() const { return pi.size(); }
+  // The pair kernel works in blocks of kPairBlock consecutive pairs. Per block: Full (it held a
+  // contact at the build: evaluate), Idle (no contact at the build: look at the distances
+  // first) or IdleZero (Idle, and its slots and histories are all zero since the last look).
+  static constexpr int kPairBlock = 64;
+  enum BlockState : std::uint8_t { Full, Idle, IdleZero };
+  std::vector<std::uint8_t> block_state;
 
  private:
   std::vector<std::int32_t> cell_start_, cell_items_, cell_of_;
-  std::vector<std::int32_t> count_;
+  std::vector<std::int32_t> count_, count_far_;   // per owner: pairs touching at build, and the rest
+  std::vector<std::uint8_t> touching_;             // per pair, in contact at the build (during build)
   // Old histories keyed by owner tag (CSR), used during build.
   std::vector<std::int32_t> old_start_, old_partner_;
   std::vector<double> old_h_;

@@ -25,7 +25,7 @@ namespace silo::sim {
 // model.precision = mixed (positions, velocities and the differences x_i - x_j stay double; the
 // overlap is formed in double and rounded once; histories are stored in double).
 namespace {
-constexpr int kPairBlock = 64;
+constexpr int kPairBlock = NeighborList::kPairBlock;
 template <class T>
 struct alignas(64) PairBlock {
   T nx[kPairBlock], ny[kPairBlock], nz[kPairBlock], delta[kPairBlock];
@@ -62,11 +62,30 @@ void Engine::pair_forces_t() {
   double* __restrict fx = L.pfx.data(); double* __restrict fy = L.pfy.data(); double* __restrict fz = L.pfz.data();
   double* __restrict tx = L.ptx.data(); double* __restrict ty = L.pty.data(); double* __restrict tz = L.ptz.data();
   double* __restrict half_delta = L.phalf_delta.data();
+  std::uint8_t* __restrict state = L.block_state.data();
 #pragma omp parallel for schedule(static) if (n >= parallel_threshold_)
   for (std::int64_t blk = 0; blk < nblocks; ++blk) {
     PairBlock<T> b;
     const std::int64_t q0 = blk * kPairBlock;
     const int m = static_cast<int>(std::min<std::int64_t>(kPairBlock, np - q0));
+    // 0. A block that held no contact at the build (neighbor_list.h): a look at the distances
+    // first; with no contact now it has no force and no history (zeroed once).
+    if (state[blk] != NeighborList::Full) {
+      bool any_touch = false;
+#pragma omp simd reduction(| : any_touch)
+      for (int l = 0; l < m; ++l) {
+        const int i = pi[q0 + l], j = pj[q0 + l];
+        const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+        any_touch |= dx * dx + dy * dy + dz * dz < rsum2;
+      }
+      if (!any_touch) {
+        if (state[blk] == NeighborList::IdleZero) continue;
+        for (double* a : {hx, hy, hz, fx, fy, fz, tx, ty, tz, half_delta}) std::fill_n(a + q0, m, 0.0);
+        state[blk] = NeighborList::IdleZero;
+        continue;
+      }
+      state[blk] = NeighborList::Idle;
+    }
     // 1. geometry and kinematics; delta = 0 when not touching (every force term is then zero)
 #pragma omp simd
     for (int l = 0; l < m; ++l) {
