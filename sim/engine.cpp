@@ -120,6 +120,7 @@ void Engine::refresh_forces() {
   nl_.hz = hz;
   for (int s = 0; s < kWallSlots * 3; ++s) p_.wall_h[s] = wh[s];
   p_.wall_touch = wall_touch;
+  nl_.forget_idle_zero();  // the histories put back are not all zero
 }
 
 void Engine::setup_geometry() {

@@ -168,10 +168,46 @@ void NeighborList::build(const Particles& p, const CellGrid& grid, double cutoff
               [&](std::int32_t a, std::int32_t b) { return partner_tag(a) < partner_tag(b); });
   }
 
+  // The busy entries: the same lists without the pairs of Idle blocks.
+  busy_start.assign(n + 1, 0);
+  busy_entry.resize(gather_entry.size());
+  std::int32_t nb = 0;
+  for (int i = 0; i < n; ++i) {
+    for (int e = gather_start[i]; e < gather_start[i + 1]; ++e)
+      if (block_state[(gather_entry[e] >> 1) / kPairBlock] == Full) busy_entry[nb++] = gather_entry[e];
+    busy_start[i + 1] = nb;
+  }
+  busy_entry.resize(nb);
+  sum_all.assign(n, 1);  // until the first look at the Idle blocks
+  marked_.clear();
+  first_look_ = true;
+
   x0 = p.x;
   y0 = p.y;
   z0 = p.z;
   ++builds;
+}
+
+void NeighborList::mark_active_idle_blocks() {
+  if (first_look_) std::fill(sum_all.begin(), sum_all.end(), 0);
+  first_look_ = false;
+  for (std::int32_t i : marked_) sum_all[i] = 0;
+  marked_.clear();
+  const std::size_t np = pair_count();
+  for (std::size_t b = 0; b < block_state.size(); ++b) {
+    if (block_state[b] != Idle) continue;
+    for (std::size_t k = b * kPairBlock; k < std::min(np, (b + 1) * kPairBlock); ++k)
+      for (std::int32_t i : {pi[k], pj[k]})
+        if (!sum_all[i]) {
+          sum_all[i] = 1;
+          marked_.push_back(i);
+        }
+  }
+}
+
+void NeighborList::forget_idle_zero() {
+  for (auto& s : block_state)
+    if (s == IdleZero) s = Idle;
 }
 
 }  // namespace silo::sim

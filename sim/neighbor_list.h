@@ -34,8 +34,16 @@ class NeighborList {
   std::vector<double> ptx, pty, ptz;              // torque term -(R - delta/2) (n x F_t) on both bodies, N m
   std::vector<double> phalf_delta;                // delta/2, m (torque arm is R - delta/2)
   // Gather index: for particle k, entries gather_start[k] .. gather_start[k+1]; each entry is
-  // pair*2 + side (side 1 when k is the pair's j), sorted by partner tag.
+  // pair*2 + side (side 1 when k is the pair's j), sorted by partner tag (an order that depends
+  // neither on memory order, nor on the thread count, nor on when the list was built).
   std::vector<std::int32_t> gather_start, gather_entry;
+  // The same, without the pairs in blocks that held no contact at the build (busy_start,
+  // busy_entry), and per particle whether a pair of such a block may have a force this step
+  // (sum_all, set by mark_active_idle_blocks). A particle with sum_all = 0 sums only its busy
+  // entries: its other terms are +-0, and a sum that starts at +0 (or m g) is never -0, so
+  // leaving them out changes no bit.
+  std::vector<std::int32_t> busy_start, busy_entry;
+  std::vector<std::uint8_t> sum_all;
   // Positions at the last build, for the skin criterion.
   std::vector<double> x0, y0, z0;
   std::int64_t builds = 0;
@@ -52,11 +60,19 @@ class NeighborList {
   static constexpr int kPairBlock = 64;
   enum BlockState : std::uint8_t { Full, Idle, IdleZero };
   std::vector<std::uint8_t> block_state;
+  // After the pair kernel: sum_all = 1 for both bodies of every pair in an Idle block (one
+  // that held a contact at this step's look), 0 for every other particle.
+  void mark_active_idle_blocks();
+  // Every IdleZero block back to Idle (its slots and histories are to be zeroed again at the
+  // next look: after refresh_forces puts histories back, for example).
+  void forget_idle_zero();
 
  private:
   std::vector<std::int32_t> cell_start_, cell_items_, cell_of_;
   std::vector<std::int32_t> count_, count_far_;   // per owner: pairs touching at build, and the rest
   std::vector<std::uint8_t> touching_;             // per pair, in contact at the build (during build)
+  std::vector<std::int32_t> marked_;               // the particles with sum_all = 1
+  bool first_look_ = true;                         // sum_all is all 1 since the build
   // Old histories keyed by owner tag (CSR), used during build.
   std::vector<std::int32_t> old_start_, old_partner_;
   std::vector<double> old_h_;

@@ -138,6 +138,7 @@ void Engine::pair_forces_t() {
       half_delta[q] = T(0.5) * c.delta;
     }
   }
+  L.mark_active_idle_blocks();
 }
 
 template void Engine::pair_forces_t<double, false>();
@@ -146,19 +147,22 @@ template void Engine::pair_forces_t<float, false>();
 template void Engine::pair_forces_t<float, true>();
 
 // Per particle, in partner-tag order:  F_i = m g + sum_pairs (+-F_pair),  T_i = sum_pairs T_pair
-// (the torque term has the same sign for both bodies of a pair).
+// (the torque term has the same sign for both bodies of a pair). Over the busy entries only when
+// none of the particle's other pairs has a force (neighbor_list.h: the same bits).
 void Engine::gather_pair_forces(int begin, int end) {
   const NeighborList& L = nl_;
   Particles& p = p_;
   const double weight = -p_.mass.front() * gravity_;
   const std::int32_t* __restrict start = L.gather_start.data();
   const std::int32_t* __restrict entries = L.gather_entry.data();
+  const std::int32_t* __restrict busy_start = L.busy_start.data();
+  const std::int32_t* __restrict busy = L.busy_entry.data();
+  const std::uint8_t* __restrict sum_all = L.sum_all.data();
   const double* __restrict pfx = L.pfx.data(); const double* __restrict pfy = L.pfy.data(); const double* __restrict pfz = L.pfz.data();
   const double* __restrict ptx = L.ptx.data(); const double* __restrict pty = L.pty.data(); const double* __restrict ptz = L.ptz.data();
   for (int i = begin; i < end; ++i) {
     double fx = 0.0, fy = weight, fz = 0.0, tx = 0.0, ty = 0.0, tz = 0.0;
-    for (int e = start[i]; e < start[i + 1]; ++e) {
-      const int entry = entries[e];
+    auto add = [&](int entry) __attribute__((always_inline)) {
       const int k = entry >> 1;
       const double sign = (entry & 1) ? -1.0 : 1.0;
       fx += sign * pfx[k];
@@ -167,7 +171,11 @@ void Engine::gather_pair_forces(int begin, int end) {
       tx += ptx[k];
       ty += pty[k];
       tz += ptz[k];
-    }
+    };
+    if (sum_all[i])
+      for (int e = start[i]; e < start[i + 1]; ++e) add(entries[e]);
+    else
+      for (int e = busy_start[i]; e < busy_start[i + 1]; ++e) add(busy[e]);
     p.fx[i] = fx; p.fy[i] = fy; p.fz[i] = fz;
     p.tx[i] = tx; p.ty[i] = ty; p.tz[i] = tz;
   }
