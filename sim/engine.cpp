@@ -164,12 +164,15 @@ void Engine::reset_clock() {
 // The step
 void Engine::step(int n) {
   if (cfg_.threads > 0) omp_set_num_threads(cfg_.threads);
+  // The last half kick of a step is done in the same pass as the next step's first half kick
+  // and drift (the same arithmetic as two separate passes, one memory sweep): at the start of
+  // that step, or, within this call, at the end of the per-particle pass (not before a state
+  // check, which must see the step's end).
+  bool first_half_done = false, crossed = false;
+  double max_disp2 = 0.0;
   for (int s = 0; s < n; ++s) {
     auto t0 = Clock::now();
-    double max_disp2 = 0.0;
-    // The last half kick of the previous step is done here, in the same pass as this step's
-    // first half kick and drift (the same arithmetic as two separate passes, one memory sweep).
-    const bool crossed = first_half(&max_disp2, s > 0);
+    if (!first_half_done) crossed = first_half(&max_disp2, s > 0);
     auto t1 = Clock::now();
     times_.integration_s += std::chrono::duration<double>(t1 - t0).count();
     const double half_skin = 0.5 * cfg_.skin_m;
@@ -179,7 +182,11 @@ void Engine::step(int n) {
     pair_forces();
     auto t3 = Clock::now();
     times_.contacts_s += std::chrono::duration<double>(t3 - t2).count();
-    particle_forces();
+    first_half_done = s < n - 1 && (step_ + 1) % kCheckInterval != 0;
+    if (first_half_done)
+      crossed = particle_forces_then_first_half(&max_disp2);
+    else
+      particle_forces();
     auto t4 = Clock::now();
     times_.walls_s += std::chrono::duration<double>(t4 - t3).count();
     if (s == n - 1) second_half();

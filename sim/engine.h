@@ -119,6 +119,7 @@ class Engine {
   void pair_forces();            // pair_forces.cpp
   template <class T, bool Planar>
   void pair_forces_t();
+  static constexpr int kParticleBlock = 256;  // the per-particle passes work in blocks of this size
   void particle_forces();        // wall_forces.cpp: per particle, in blocks [begin, end):
   void gather_pair_forces(int begin, int end);  //   gravity + the pair slots (pair_forces.cpp)
   template <class T>
@@ -128,6 +129,13 @@ class Engine {
   bool first_half(double* max_disp2, bool finish_previous);  // integrate.cpp
   template <bool Planar, bool Twice>
   bool kick_drift(double* max_disp2);  // true if a particle crossed the exit plane
+  template <bool Planar, bool Twice>
+  void kick_drift_range(int begin, int end, double& max_disp2, int& crossed);
+  // particle_forces, then in the same pass the next step's first half (the half kick that ends
+  // this step folded in); returns first_half's result.
+  bool particle_forces_then_first_half(double* max_disp2);
+  template <bool ThenFirstHalf>
+  void particle_pass(double* max_disp2, int* crossed);
   void second_half();
   void check_state();
 };

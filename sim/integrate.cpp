@@ -20,15 +20,15 @@ KickConstants kick_constants(const SimConfig& cfg, double mass) {
 
 // Half kick and drift:  v += dt/2 F/m,  w += dt/2 T/I,  x += dt v  (kicked twice when the last
 // half kick of the previous step is folded in: (v + a) + a, the same arithmetic as two passes,
-// in one sweep). Also the largest displacement since the last build (skin criterion) and
-// whether a particle fell below the exit plane. Templated so that each loop is branch-free.
+// in one sweep), for the particles [begin, end). Also the largest displacement since the last
+// build (skin criterion, into md2) and whether a particle fell below the exit plane (into
+// crossed). Templated so that each loop is branch-free.
 template <bool Planar, bool Twice>
-bool Engine::kick_drift(double* max_disp2) {
-  const int n = static_cast<int>(p_.size());
+void Engine::kick_drift_range(int begin, int end, double& md2_out, int& crossed_out) {
   const double dt = cfg_.dt_s, exit_y = geom_.exit_y;
   const KickConstants kc = kick_constants(cfg_, p_.mass.front());
-  double md2 = 0.0;
-  int crossed = 0;
+  double md2 = md2_out;
+  int crossed = crossed_out;
   Particles& p = p_;
   double* __restrict x = p.x.data(); double* __restrict y = p.y.data(); double* __restrict z = p.z.data();
   double* __restrict vx = p.vx.data(); double* __restrict vy = p.vy.data(); double* __restrict vz = p.vz.data();
@@ -36,8 +36,8 @@ bool Engine::kick_drift(double* max_disp2) {
   const double* __restrict fx = p.fx.data(); const double* __restrict fy = p.fy.data(); const double* __restrict fz = p.fz.data();
   const double* __restrict tx = p.tx.data(); const double* __restrict ty = p.ty.data(); const double* __restrict tz = p.tz.data();
   const double* __restrict x0 = nl_.x0.data(); const double* __restrict y0 = nl_.y0.data(); const double* __restrict z0 = nl_.z0.data();
-#pragma omp parallel for simd schedule(static) reduction(max : md2) reduction(| : crossed) if (n >= parallel_threshold_)
-  for (int i = 0; i < n; ++i) {
+#pragma omp simd reduction(max : md2) reduction(| : crossed)
+  for (int i = begin; i < end; ++i) {
     const double ax = kc.im * fx[i], ay = kc.im * fy[i], az = kc.ii * tz[i];
     vx[i] = Twice ? (vx[i] + ax) + ax : vx[i] + ax;
     vy[i] = Twice ? (vy[i] + ay) + ay : vy[i] + ay;
@@ -55,6 +55,22 @@ bool Engine::kick_drift(double* max_disp2) {
     md2 = std::max(md2, dx * dx + dy * dy + dz * dz);
     crossed |= y[i] < exit_y;
   }
+  md2_out = md2;
+  crossed_out = crossed;
+}
+
+template void Engine::kick_drift_range<true, true>(int, int, double&, int&);
+template void Engine::kick_drift_range<false, true>(int, int, double&, int&);
+
+template <bool Planar, bool Twice>
+bool Engine::kick_drift(double* max_disp2) {
+  const int n = static_cast<int>(p_.size());
+  const int nblocks = (n + kParticleBlock - 1) / kParticleBlock;
+  double md2 = 0.0;
+  int crossed = 0;
+#pragma omp parallel for schedule(static) reduction(max : md2) reduction(| : crossed) if (n >= parallel_threshold_)
+  for (int blk = 0; blk < nblocks; ++blk)
+    kick_drift_range<Planar, Twice>(blk * kParticleBlock, std::min(n, (blk + 1) * kParticleBlock), md2, crossed);
   *max_disp2 = md2;
   return crossed != 0;
 }

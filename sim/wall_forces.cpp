@@ -21,12 +21,18 @@ namespace silo::sim {
 // The per-particle pass, in blocks of particles so that each block's forces stay in L1 between
 // the sum of its pair slots, its walls and the drag, and so that a step has one synchronisation
 // point fewer per phase (each parallel loop ends in a barrier, costly on a loaded machine).
-void Engine::particle_forces() {
+// Engine::step may have the pass go on, block by block, into the next step's kick and drift
+// (the same arithmetic as a separate pass, with the forces still in L1 and one barrier fewer).
+template <bool ThenFirstHalf>
+void Engine::particle_pass(double* max_disp2, int* crossed_out) {
   const int n = static_cast<int>(p_.size());
-  constexpr int kBlock = 256;
+  constexpr int kBlock = kParticleBlock;
   const int nblocks = (n + kBlock - 1) / kBlock;
   const bool mixed = cfg_.precision == Precision::Mixed, depth = geom_.has_depth_walls, drag = settle_damping_ > 0.0;
-#pragma omp parallel for schedule(static) if (n >= parallel_threshold_)
+  const bool planar = cfg_.dimension == Dimension::Strict2D;
+  double md2 = 0.0;
+  int crossed = 0;
+#pragma omp parallel for schedule(static) reduction(max : md2) reduction(| : crossed) if (n >= parallel_threshold_)
   for (int blk = 0; blk < nblocks; ++blk) {
     const int b = blk * kBlock, e = std::min(n, b + kBlock);
     gather_pair_forces(b, e);
@@ -38,7 +44,27 @@ void Engine::particle_forces() {
     }
     edge_wall_forces(b, e);
     if (drag) settling_drag(b, e);
+    if constexpr (ThenFirstHalf) {
+      if (planar)
+        kick_drift_range<true, true>(b, e, md2, crossed);
+      else
+        kick_drift_range<false, true>(b, e, md2, crossed);
+    }
   }
+  if (max_disp2) *max_disp2 = md2;
+  if (crossed_out) *crossed_out = crossed;
+}
+
+void Engine::particle_forces() { particle_pass<false>(nullptr, nullptr); }
+
+bool Engine::particle_forces_then_first_half(double* max_disp2) {
+  if (p_.size() == 0) {
+    *max_disp2 = 0.0;
+    return false;
+  }
+  int crossed = 0;
+  particle_pass<true>(max_disp2, &crossed);
+  return crossed != 0;
 }
 
 // Front (z = 0) and back (z = depth) walls, nearer one per particle:
