@@ -94,6 +94,7 @@ Engine::Engine(const SimConfig& cfg, const Checkpoint& cp) : cfg_(cfg) {
 // the reference's packing): centres onto the mid-plane z = depth/2, no z motion, spin about z
 // only, and the z components of every history and force dropped; the front/back walls' go.
 void Engine::flatten_to_plane() {
+  kinematics_fresh_ = false;
   const double z_mid = 0.5 * cfg_.depth_m;
   for (std::size_t k = 0; k < p_.size(); ++k) {
     p_.z[k] = z_mid;
@@ -115,6 +116,7 @@ void Engine::refresh_forces() {
   for (int s = 0; s < kWallSlots * 3; ++s) wh[s] = p_.wall_h[s];
   const std::vector<std::uint8_t> wall_touch = p_.wall_touch;
   compute_forces();
+  kinematics_fresh_ = false;
   nl_.hx = hx;
   nl_.hy = hy;
   nl_.hz = hz;
@@ -239,7 +241,10 @@ void Engine::rebuild() {
     for (std::size_t k = 0; k < idx.size(); ++k) sorted[k] = order[idx[k]];
     order.swap(sorted);
   }
-  if (removed || sort_now) p_.gather(order);
+  if (removed || sort_now) {
+    p_.gather(order);
+    kinematics_fresh_ = false;
+  }
   nl_.build(p_, grid_, cutoff_, cfg_.diameter_m, max_tag_);
 }
 

@@ -18,6 +18,7 @@
 #include "sim/checkpoint.h"
 #include "sim/config.h"
 #include "sim/contact_model.h"
+#include "sim/kinematics.h"
 #include "sim/neighbor_list.h"
 #include "sim/particles.h"
 #include "sim/silo_geometry.h"
@@ -79,6 +80,7 @@ class Engine {
   void set_sort_every(int rebuilds) { sort_every_ = rebuilds; }
   // Below this many particles the loops run on one thread (the fork/join would cost more).
   void set_parallel_threshold(int n) { parallel_threshold_ = n; nl_.parallel_threshold = n; }
+  void set_idle_blocks(bool on) { nl_.idle_blocks = on; }  // tests: the pair kernel's shortcut off
   std::function<void(const std::string&)> on_warning;  // warnings (overlap beyond Hertz validity, ...)
 
   // Stability limit of the time step for this scene: 0.2 of the Rayleigh time
@@ -111,6 +113,11 @@ class Engine {
   std::vector<ExitRecord> exits_;
   PhaseTimes times_;
   std::uint64_t rng_state_ = 0;
+
+  std::vector<Kinematics> kinematics_;  // particle-major (x, v, w) for the pair kernel (kinematics.h)
+  bool kinematics_fresh_ = false;       // false after any change to x, v or w not written there
+  void write_kinematics();
+  void write_kinematics_range(int begin, int end);
 
   void setup_geometry();
   void flatten_to_plane();

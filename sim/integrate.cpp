@@ -57,6 +57,7 @@ void Engine::kick_drift_range(int begin, int end, double& md2_out, int& crossed_
   }
   md2_out = md2;
   crossed_out = crossed;
+  write_kinematics_range(begin, end);  // the pair kernel's copy, while the block is in L1
 }
 
 template void Engine::kick_drift_range<true, true>(int, int, double&, int&);
@@ -68,9 +69,11 @@ bool Engine::kick_drift(double* max_disp2) {
   const int nblocks = (n + kParticleBlock - 1) / kParticleBlock;
   double md2 = 0.0;
   int crossed = 0;
+  kinematics_.resize(n);
 #pragma omp parallel for schedule(static) reduction(max : md2) reduction(| : crossed) if (n >= parallel_threshold_)
   for (int blk = 0; blk < nblocks; ++blk)
     kick_drift_range<Planar, Twice>(blk * kParticleBlock, std::min(n, (blk + 1) * kParticleBlock), md2, crossed);
+  kinematics_fresh_ = true;
   *max_disp2 = md2;
   return crossed != 0;
 }
@@ -92,6 +95,7 @@ void Engine::second_half() {
   const KickConstants kc = kick_constants(cfg_, p_.mass.front());
   const bool planar = cfg_.dimension == Dimension::Strict2D;
   Particles& p = p_;
+  kinematics_fresh_ = false;
 #pragma omp parallel for simd schedule(static) if (n >= parallel_threshold_)
   for (int i = 0; i < n; ++i) {
     p.vx[i] += kc.im * p.fx[i];

@@ -145,8 +145,9 @@ void NeighborList::build(const Particles& p, const CellGrid& grid, double cutoff
   for (std::size_t b = 0; b < nblocks; ++b) {
     const auto first = touching_.begin() + b * kPairBlock;
     const auto last = touching_.begin() + std::min(np, (b + 1) * kPairBlock);
-    block_state[b] = std::find(first, last, 1) == last ? Idle : Full;
+    block_state[b] = idle_blocks && std::find(first, last, 1) == last ? Idle : Full;
   }
+  idle_block_count = std::count(block_state.begin(), block_state.end(), Idle);
 
   // Gather index: every particle's pairs, sorted by partner tag.
   gather_start.assign(n + 1, 0);
@@ -196,6 +197,7 @@ void NeighborList::mark_active_idle_blocks() {
   const std::size_t np = pair_count();
   for (std::size_t b = 0; b < block_state.size(); ++b) {
     if (block_state[b] != Idle) continue;
+    ++idle_block_looks;
     for (std::size_t k = b * kPairBlock; k < std::min(np, (b + 1) * kPairBlock); ++k)
       for (std::int32_t i : {pi[k], pj[k]})
         if (!sum_all[i]) {

@@ -47,6 +47,9 @@ class NeighborList {
   // Positions at the last build, for the skin criterion.
   std::vector<double> x0, y0, z0;
   std::int64_t builds = 0;
+  bool idle_blocks = true;                        // false: every block Full (for tests: the same bits)
+  std::int64_t idle_block_looks = 0;              // Idle blocks found holding a contact, in all
+  std::int64_t idle_block_count = 0;              // Idle blocks at the last build
   int parallel_threshold = 2048;                  // fewer particles: build on one thread
 
   // Rebuild from the current positions within `cutoff`. Histories of pairs that exist in the

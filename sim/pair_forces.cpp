@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "sim/engine.h"
+#include "sim/vec8.h"
 
 namespace silo::sim {
 
@@ -28,6 +29,8 @@ namespace {
 constexpr int kPairBlock = NeighborList::kPairBlock;
 template <class T>
 struct alignas(64) PairBlock {
+  double rel[8][kPairBlock];   // x_i - x_j (3), v_i - v_j (3), w_i + w_j (x, y)
+  double wz_sum[kPairBlock];   // w_i + w_j (z)
   T nx[kPairBlock], ny[kPairBlock], nz[kPairBlock], delta[kPairBlock];
   T vrx[kPairBlock], vry[kPairBlock], vrz[kPairBlock];
   T wrx[kPairBlock], wry[kPairBlock], wrz[kPairBlock];
@@ -55,8 +58,9 @@ void Engine::pair_forces_t() {
   const std::int64_t nblocks = (np + kPairBlock - 1) / kPairBlock;
   const int n = static_cast<int>(p_.size());
   const double* __restrict x = p_.x.data(); const double* __restrict y = p_.y.data(); const double* __restrict z = p_.z.data();
-  const double* __restrict vx = p_.vx.data(); const double* __restrict vy = p_.vy.data(); const double* __restrict vz = p_.vz.data();
-  const double* __restrict wx = p_.wx.data(); const double* __restrict wy = p_.wy.data(); const double* __restrict wz = p_.wz.data();
+  if (!kinematics_fresh_) write_kinematics();
+  const Kinematics* __restrict kin = kinematics_.data();
+  const double* __restrict wz = p_.wz.data();
   const std::int32_t* __restrict pi = L.pi.data(); const std::int32_t* __restrict pj = L.pj.data();
   double* __restrict hx = L.hx.data(); double* __restrict hy = L.hy.data(); double* __restrict hz = L.hz.data();
   double* __restrict fx = L.pfx.data(); double* __restrict fy = L.pfy.data(); double* __restrict fz = L.pfz.data();
@@ -86,23 +90,37 @@ void Engine::pair_forces_t() {
       }
       state[blk] = NeighborList::Idle;
     }
-    // 1. geometry and kinematics; delta = 0 when not touching (every force term is then zero)
+    // 1a. both bodies' state from the particle-major copy (kinematics.h): per pair one 8-wide
+    // difference (x, v) and sum (w), then eight pairs at a time transposed into b.rel
+    for (int g = 0; g < m; g += 8) {
+      Vec8 e[8];
+      for (int r = 0; r < 8; ++r) {
+        const int l = std::min(g + r, m - 1);  // lanes past the block's end repeat its last pair
+        const Kinematics& a = kin[pi[q0 + l]];
+        const Kinematics& c = kin[pj[q0 + l]];
+        const Vec8 va = load8(&a.x), vc = load8(&c.x);
+        e[r] = __builtin_shuffle(va - vc, va + vc, Idx8{0, 1, 2, 3, 4, 5, 14, 15});
+        b.wz_sum[g + r] = wz[pi[q0 + l]] + wz[pj[q0 + l]];
+      }
+      transpose8(e);
+      for (int c = 0; c < 8; ++c) store8(&b.rel[c][g], e[c]);
+    }
+    // 1b. geometry and kinematics; delta = 0 when not touching (every force term is then zero)
 #pragma omp simd
     for (int l = 0; l < m; ++l) {
-      const int i = pi[q0 + l], j = pj[q0 + l];
-      const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+      const double dx = b.rel[0][l], dy = b.rel[1][l], dz = b.rel[2][l];
       const double r2 = dx * dx + dy * dy + dz * dz;
       const double r = std::sqrt(r2), inv_r = 1.0 / r;
       b.nx[l] = static_cast<T>(dx * inv_r);
       b.ny[l] = static_cast<T>(dy * inv_r);
       b.nz[l] = static_cast<T>(dz * inv_r);
       b.delta[l] = static_cast<T>(r2 < rsum2 ? rsum - r : 0.0);
-      b.vrx[l] = static_cast<T>(vx[i] - vx[j]);
-      b.vry[l] = static_cast<T>(vy[i] - vy[j]);
-      b.vrz[l] = static_cast<T>(vz[i] - vz[j]);
-      b.wrx[l] = static_cast<T>(R * (wx[i] + wx[j]));
-      b.wry[l] = static_cast<T>(R * (wy[i] + wy[j]));
-      b.wrz[l] = static_cast<T>(R * (wz[i] + wz[j]));
+      b.vrx[l] = static_cast<T>(b.rel[3][l]);
+      b.vry[l] = static_cast<T>(b.rel[4][l]);
+      b.vrz[l] = static_cast<T>(b.rel[5][l]);
+      b.wrx[l] = static_cast<T>(R * b.rel[6][l]);
+      b.wry[l] = static_cast<T>(R * b.rel[7][l]);
+      b.wrz[l] = static_cast<T>(R * b.wz_sum[l]);
     }
     // 2. the contact law
 #pragma omp simd
@@ -139,6 +157,31 @@ void Engine::pair_forces_t() {
     }
   }
   L.mark_active_idle_blocks();
+}
+
+// The particle-major copy of (x, v, w), rewritten from the structure of arrays.
+void Engine::write_kinematics() {
+  const int n = static_cast<int>(p_.size());
+  kinematics_.resize(n);
+#pragma omp parallel for schedule(static) if (n >= parallel_threshold_)
+  for (int blk = 0; blk < (n + kParticleBlock - 1) / kParticleBlock; ++blk)
+    write_kinematics_range(blk * kParticleBlock, std::min(n, (blk + 1) * kParticleBlock));
+  kinematics_fresh_ = true;
+}
+
+// Particles [begin, end): eight at a time as an 8 x 8 transpose of the arrays x .. wy.
+void Engine::write_kinematics_range(int begin, int end) {
+  const Particles& p = p_;
+  Kinematics* __restrict kin = kinematics_.data();
+  const double* rows[8] = {p.x.data(), p.y.data(), p.z.data(), p.vx.data(), p.vy.data(), p.vz.data(), p.wx.data(), p.wy.data()};
+  int i = begin;
+  for (; i + 8 <= end; i += 8) {
+    Vec8 r[8];
+    for (int c = 0; c < 8; ++c) r[c] = load8(rows[c] + i);
+    transpose8(r);
+    for (int k = 0; k < 8; ++k) store8(&kin[i + k].x, r[k]);
+  }
+  for (; i < end; ++i) kin[i] = Kinematics{p.x[i], p.y[i], p.z[i], p.vx[i], p.vy[i], p.vz[i], p.wx[i], p.wy[i]};
 }
 
 template void Engine::pair_forces_t<double, false>();

@@ -63,7 +63,9 @@ bool Engine::particle_forces_then_first_half(double* max_disp2) {
     return false;
   }
   int crossed = 0;
+  kinematics_.resize(p_.size());
   particle_pass<true>(max_disp2, &crossed);
+  kinematics_fresh_ = true;
   return crossed != 0;
 }
 
