@@ -98,7 +98,9 @@ void Engine::pair_forces_t() {
         const int l = std::min(g + r, m - 1);  // lanes past the block's end repeat its last pair
         const Kinematics& a = kin[pi[q0 + l]];
         const Kinematics& c = kin[pj[q0 + l]];
-        const Vec8 va = load8(&a.x), vc = load8(&c.x);
+        Vec8 va, vc;
+        load8(va, &a.x);
+        load8(vc, &c.x);
         e[r] = __builtin_shuffle(va - vc, va + vc, Idx8{0, 1, 2, 3, 4, 5, 14, 15});
         b.wz_sum[g + r] = wz[pi[q0 + l]] + wz[pj[q0 + l]];
       }
@@ -177,7 +179,7 @@ void Engine::write_kinematics_range(int begin, int end) {
   int i = begin;
   for (; i + 8 <= end; i += 8) {
     Vec8 r[8];
-    for (int c = 0; c < 8; ++c) r[c] = load8(rows[c] + i);
+    for (int c = 0; c < 8; ++c) load8(r[c], rows[c] + i);
     transpose8(r);
     for (int k = 0; k < 8; ++k) store8(&kin[i + k].x, r[k]);
   }

@@ -11,11 +11,9 @@ namespace silo::sim {
 typedef double Vec8 __attribute__((vector_size(64)));
 typedef std::int64_t Idx8 __attribute__((vector_size(64)));
 
-[[gnu::always_inline]] inline Vec8 load8(const double* p) {
-  Vec8 v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
+// (out-parameter, not a return value: a vector returned by value would have a different ABI
+// with and without AVX-512, which GCC warns about when the engine is built without it)
+[[gnu::always_inline]] inline void load8(Vec8& v, const double* p) { std::memcpy(&v, p, sizeof v); }
 [[gnu::always_inline]] inline void store8(double* p, Vec8 v) { std::memcpy(p, &v, sizeof v); }
 
 // In place: r[a][b] <- r[b][a] (rows of 8 doubles), in three rounds of shuffles.
