@@ -45,7 +45,7 @@ double Engine::max_overlap_ratio() const {
   double m = 0.0;
   for (std::size_t k = 0; k < nl_.pair_count(); ++k) {
     const double rmin = std::min(p_.radius[nl_.pi[k]], p_.radius[nl_.pj[k]]);
-    m = std::max(m, 2.0 * nl_.phalf_delta[k] / rmin);
+    m = std::max(m, 2.0 * nl_.result[k].half_delta / rmin);
   }
   for (std::size_t i = 0; i < p_.size(); ++i) {
     const double R = p_.radius[i];
@@ -87,13 +87,13 @@ Snapshot Engine::snapshot() const {
   std::vector<std::int32_t> contacts(n, 0);
   std::vector<double> overlap(n, 0.0), virial(n, 0.0);
   for (std::size_t k = 0; k < nl_.pair_count(); ++k) {
-    const double hd = nl_.phalf_delta[k];
+    const double hd = nl_.result[k].half_delta;
     if (hd <= 0.0) continue;
     const int i = nl_.pi[k], j = nl_.pj[k];
     const double dx = p_.x[i] - p_.x[j], dy = p_.y[i] - p_.y[j], dz = p_.z[i] - p_.z[j];
     const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
     // F_n = F . n (F_t is perpendicular to n), compression positive.
-    const double fn = (nl_.pfx[k] * dx + nl_.pfy[k] * dy + nl_.pfz[k] * dz) / r;
+    const double fn = (nl_.result[k].fx * dx + nl_.result[k].fy * dy + nl_.result[k].fz * dz) / r;
     ++contacts[i];
     ++contacts[j];
     overlap[i] = std::max(overlap[i], 2.0 * hd / p_.radius[i]);
@@ -203,7 +203,7 @@ void Engine::check_state() {
   if (ratio >= kOverlapLimit) {
     // Find the particle for the message.
     for (std::size_t k = 0; k < nl_.pair_count(); ++k) {
-      const double r = 2.0 * nl_.phalf_delta[k] / std::min(p_.radius[nl_.pi[k]], p_.radius[nl_.pj[k]]);
+      const double r = 2.0 * nl_.result[k].half_delta / std::min(p_.radius[nl_.pi[k]], p_.radius[nl_.pj[k]]);
       if (r >= kOverlapLimit) {
         std::ostringstream s;
         s << "overlaps particle " << nl_.tag_j[k] << " by delta/R = " << r

@@ -114,9 +114,7 @@ void NeighborList::build(const Particles& p, const CellGrid& grid, double cutoff
   }
   pi.resize(np); pj.resize(np); tag_i.resize(np); tag_j.resize(np);
   hx.assign(np, 0.0); hy.assign(np, 0.0); hz.assign(np, 0.0);
-  pfx.assign(np, 0.0); pfy.assign(np, 0.0); pfz.assign(np, 0.0);
-  ptx.assign(np, 0.0); pty.assign(np, 0.0); ptz.assign(np, 0.0);
-  phalf_delta.assign(np, 0.0);
+  result.assign(np, PairResult{});
   touching_.resize(np);
 #pragma omp parallel for schedule(static) if (n >= parallel_threshold)
   for (int i = 0; i < n; ++i) {

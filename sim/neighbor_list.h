@@ -15,6 +15,16 @@
 
 namespace silo::sim {
 
+// The result of one pair's contact as one vector of 8 doubles (one cache line): a particle's sum
+// over its pairs is then one load, multiply and add per pair (pair_forces.cpp).
+struct alignas(64) PairResult {
+  double fx, fy, fz;   // force on i, N (j gets the opposite)
+  double tx, ty, tz;   // torque term -(R - delta/2) (n x F_t), the same on both bodies, N m
+  double half_delta;   // delta/2, m (the torque arm is R - delta/2); 0 when not touching
+  double unused;
+};
+static_assert(sizeof(PairResult) == 64);
+
 struct CellGrid {
   double x_min = 0, y_min = 0;   // lower corner, m
   double cell = 1;               // cell edge, m (>= cutoff)
@@ -29,10 +39,8 @@ class NeighborList {
   std::vector<std::int32_t> pi, pj;
   std::vector<std::int32_t> tag_i, tag_j;         // the pair's tags (histories are keyed by them)
   std::vector<double> hx, hy, hz;                 // tangential history of the pair, m, from i's side
-  // Per-pair results of the last force evaluation (zero when not touching).
-  std::vector<double> pfx, pfy, pfz;              // force on i, N
-  std::vector<double> ptx, pty, ptz;              // torque term -(R - delta/2) (n x F_t) on both bodies, N m
-  std::vector<double> phalf_delta;                // delta/2, m (torque arm is R - delta/2)
+  // Per-pair results of the last force evaluation (zero when not touching), one line per pair.
+  std::vector<PairResult> result;
   // Gather index: for particle k, entries gather_start[k] .. gather_start[k+1]; each entry is
   // pair*2 + side (side 1 when k is the pair's j), sorted by partner tag (an order that depends
   // neither on memory order, nor on the thread count, nor on when the list was built).

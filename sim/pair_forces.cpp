@@ -34,6 +34,7 @@ struct alignas(64) PairBlock {
   T nx[kPairBlock], ny[kPairBlock], nz[kPairBlock], delta[kPairBlock];
   T vrx[kPairBlock], vry[kPairBlock], vrz[kPairBlock];
   T wrx[kPairBlock], wry[kPairBlock], wrz[kPairBlock];
+  double out[8][kPairBlock];   // the PairResult fields, transposed into result lines at the end
 };
 }  // namespace
 
@@ -63,9 +64,7 @@ void Engine::pair_forces_t() {
   const double* __restrict wz = p_.wz.data();
   const std::int32_t* __restrict pi = L.pi.data(); const std::int32_t* __restrict pj = L.pj.data();
   double* __restrict hx = L.hx.data(); double* __restrict hy = L.hy.data(); double* __restrict hz = L.hz.data();
-  double* __restrict fx = L.pfx.data(); double* __restrict fy = L.pfy.data(); double* __restrict fz = L.pfz.data();
-  double* __restrict tx = L.ptx.data(); double* __restrict ty = L.pty.data(); double* __restrict tz = L.ptz.data();
-  double* __restrict half_delta = L.phalf_delta.data();
+  PairResult* __restrict result = L.result.data();
   std::uint8_t* __restrict state = L.block_state.data();
 #pragma omp parallel for schedule(static) if (n >= parallel_threshold_)
   for (std::int64_t blk = 0; blk < nblocks; ++blk) {
@@ -84,7 +83,8 @@ void Engine::pair_forces_t() {
       }
       if (!any_touch) {
         if (state[blk] == NeighborList::IdleZero) continue;
-        for (double* a : {hx, hy, hz, fx, fy, fz, tx, ty, tz, half_delta}) std::fill_n(a + q0, m, 0.0);
+        for (double* a : {hx, hy, hz}) std::fill_n(a + q0, m, 0.0);
+        std::fill_n(result + q0, m, PairResult{});
         state[blk] = NeighborList::IdleZero;
         continue;
       }
@@ -148,14 +148,22 @@ void Engine::pair_forces_t() {
       hx[q] = touch ? o.hx : 0.0;
       hy[q] = touch ? o.hy : 0.0;
       hz[q] = touch ? o.hz : 0.0;
-      fx[q] = touch ? o.fx : 0.0;
-      fy[q] = touch ? o.fy : 0.0;
-      fz[q] = touch ? o.fz : 0.0;
+      b.out[0][l] = touch ? o.fx : 0.0;
+      b.out[1][l] = touch ? o.fy : 0.0;
+      b.out[2][l] = touch ? o.fz : 0.0;
       const T arm = Rt - T(0.5) * c.delta;
-      tx[q] = touch ? -(arm * o.cx) : 0.0;
-      ty[q] = touch ? -(arm * o.cy) : 0.0;
-      tz[q] = touch ? -(arm * o.cz) : 0.0;
-      half_delta[q] = T(0.5) * c.delta;
+      b.out[3][l] = touch ? -(arm * o.cx) : 0.0;
+      b.out[4][l] = touch ? -(arm * o.cy) : 0.0;
+      b.out[5][l] = touch ? -(arm * o.cz) : 0.0;
+      b.out[6][l] = T(0.5) * c.delta;
+      b.out[7][l] = 0.0;
+    }
+    // 3. eight pairs at a time transposed into their result lines
+    for (int g = 0; g < m; g += 8) {
+      Vec8 r[8];
+      for (int c = 0; c < 8; ++c) load8(r[c], &b.out[c][g]);
+      transpose8(r);
+      for (int l = 0; l < std::min(8, m - g); ++l) store8(&result[q0 + g + l].fx, r[l]);
     }
   }
   L.mark_active_idle_blocks();
@@ -195,6 +203,9 @@ template void Engine::pair_forces_t<float, true>();
 // (the torque term has the same sign for both bodies of a pair). Over the busy entries only when
 // none of the particle's other pairs has a force (neighbor_list.h: the same bits).
 void Engine::gather_pair_forces(int begin, int end) {
+  // Each entry adds side_sign * result line: (+-1, +-1, +-1) for the force, 1 for the torque, 0
+  // for the rest. Lane by lane the same arithmetic, in the same order, as six scalar sums.
+  const Vec8 side_sign[2] = {{1, 1, 1, 1, 1, 1, 0, 0}, {-1, -1, -1, 1, 1, 1, 0, 0}};
   const NeighborList& L = nl_;
   Particles& p = p_;
   const double weight = -p_.mass.front() * gravity_;
@@ -203,26 +214,20 @@ void Engine::gather_pair_forces(int begin, int end) {
   const std::int32_t* __restrict busy_start = L.busy_start.data();
   const std::int32_t* __restrict busy = L.busy_entry.data();
   const std::uint8_t* __restrict sum_all = L.sum_all.data();
-  const double* __restrict pfx = L.pfx.data(); const double* __restrict pfy = L.pfy.data(); const double* __restrict pfz = L.pfz.data();
-  const double* __restrict ptx = L.ptx.data(); const double* __restrict pty = L.pty.data(); const double* __restrict ptz = L.ptz.data();
+  const PairResult* __restrict result = L.result.data();
   for (int i = begin; i < end; ++i) {
-    double fx = 0.0, fy = weight, fz = 0.0, tx = 0.0, ty = 0.0, tz = 0.0;
+    Vec8 sum = {0.0, weight, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
     auto add = [&](int entry) __attribute__((always_inline)) {
-      const int k = entry >> 1;
-      const double sign = (entry & 1) ? -1.0 : 1.0;
-      fx += sign * pfx[k];
-      fy += sign * pfy[k];
-      fz += sign * pfz[k];
-      tx += ptx[k];
-      ty += pty[k];
-      tz += ptz[k];
+      Vec8 line;
+      load8(line, &result[entry >> 1].fx);
+      sum += side_sign[entry & 1] * line;
     };
     if (sum_all[i])
       for (int e = start[i]; e < start[i + 1]; ++e) add(entries[e]);
     else
       for (int e = busy_start[i]; e < busy_start[i + 1]; ++e) add(busy[e]);
-    p.fx[i] = fx; p.fy[i] = fy; p.fz[i] = fz;
-    p.tx[i] = tx; p.ty[i] = ty; p.tz[i] = tz;
+    p.fx[i] = sum[0]; p.fy[i] = sum[1]; p.fz[i] = sum[2];
+    p.tx[i] = sum[3]; p.ty[i] = sum[4]; p.tz[i] = sum[5];
   }
 }
 
