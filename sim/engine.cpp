@@ -246,6 +246,7 @@ void Engine::rebuild() {
     kinematics_fresh_ = false;
   }
   nl_.build(p_, grid_, cutoff_, cfg_.diameter_m, max_tag_);
+  find_edge_candidates();
 }
 
 }  // namespace silo::sim

@@ -132,6 +132,8 @@ class Engine {
   template <class T>
   void depth_wall_forces(int begin, int end);   //   front and back walls
   void edge_wall_forces(int begin, int end);    //   side walls, bottom, outlet corners, plug
+  std::vector<std::int32_t> edge_candidates_;   //   (for the particles found at the last build)
+  void find_edge_candidates();
   void settling_drag(int begin, int end);       //   the temporary drag
   bool first_half(double* max_disp2, bool finish_previous);  // integrate.cpp
   template <bool Planar, bool Twice>

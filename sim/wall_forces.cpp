@@ -116,14 +116,28 @@ void Engine::depth_wall_forces(int begin, int end) {
 template void Engine::depth_wall_forces<double>(int, int);
 template void Engine::depth_wall_forces<float>(int, int);
 
-// Side walls x = 0 and x = W, and the bottom (closest point: floor, outlet corner, or the plug).
+// The particles that may meet a side wall or the bottom before the next build: within R + skin
+// of one now (none moves more than skin/2 between builds), or holding a history there.
+void Engine::find_edge_candidates() {
+  const double R = cfg_.radius_m(), reach = R + cfg_.skin_m;
+  constexpr std::uint8_t kEdgeBits = (1u << kWallXLo) | (1u << kWallXHi) | (1u << kWallBottom);
+  edge_candidates_.clear();
+  for (int i = 0; i < static_cast<int>(p_.size()); ++i)
+    if (p_.x[i] < reach || p_.x[i] > geom_.width - reach || p_.y[i] < reach || (p_.wall_touch[i] & kEdgeBits))
+      edge_candidates_.push_back(i);
+}
+
+// Side walls x = 0 and x = W, and the bottom (closest point: floor, outlet corner, or the plug),
+// for the edge candidates among the particles [begin, end).
 void Engine::edge_wall_forces(int begin, int end) {
   Particles& p = p_;
   const SiloGeometry g = geom_;
   const ContactConstants k = wall_k_;
   const double dt = cfg_.dt_s, R = cfg_.radius_m();
   constexpr std::uint8_t kEdgeBits = (1u << kWallXLo) | (1u << kWallXHi) | (1u << kWallBottom);
-  for (int i = begin; i < end; ++i) {
+  const auto first = std::lower_bound(edge_candidates_.begin(), edge_candidates_.end(), begin);
+  for (auto it = first; it != edge_candidates_.end() && *it < end; ++it) {
+    const int i = *it;
     const double x = p.x[i], y = p.y[i];
     const double d_xlo = R - x, d_xhi = R - (g.width - x);
     const bool near_bottom = y < R;
