@@ -162,6 +162,61 @@ template <class T, class K>
   return out;
 }
 
+// The same step for a flat wall whose normal is n = +e_z (the front wall; the back wall by the
+// mirror image z -> -z, see depth_wall_forces), with the terms that n's zero components cancel
+// left out: v_n = v_rz, v_t = (v_rx - w_ry, v_ry + w_rx, 0), xi . n = xi_z, F_n along z, and
+// n x F_t = (-F_ty, F_tx, 0). Each remaining operation is the one hertz_mindlin_t does, in the
+// same order, so the results agree with it bit for bit (up to the sign of a zero;
+// contact_model_test checks this).
+template <class T, class K>
+[[gnu::always_inline]] inline ContactOutputT<T> hertz_mindlin_flat_t(const K& k, const ContactInputT<T>& c, T dt) {
+  const T s = std::sqrt(c.delta);
+  const T kna = k.kn_sqrt_reff * s;
+  const T fne = kna * c.delta;
+  const T eta_n = k.eta_coeff * std::sqrt(s);
+  const T vn = c.vrz;
+  const T fn = fne - eta_n * vn;
+  const T vtx = c.vrx - c.wry;
+  const T vty = c.vry + c.wrx;
+  // 1. rotate xi into the tangent plane (xi' = (xi_x, xi_y, 0)), keeping its length
+  const T hn = c.hz;
+  const T len2 = c.hx * c.hx + c.hy * c.hy + c.hz * c.hz;
+  const T plen2 = c.hx * c.hx + c.hy * c.hy;
+  const T rscale = plen2 > T(0) ? std::sqrt(len2 / plen2) : T(0);
+  const bool rotate = hn != T(0);
+  // 2. xi += v_t dt
+  T hx = (rotate ? c.hx * rscale : c.hx) + vtx * dt;
+  T hy = (rotate ? c.hy * rscale : c.hy) + vty * dt;
+  // 3. F_t = -k_t xi - eta_t v_t
+  const T kt = k.kt_sqrt_reff * s;
+  const T eta_t = eta_n;
+  T ftx = -kt * hx - eta_t * vtx;
+  T fty = -kt * hy - eta_t * vty;
+  // 4. Coulomb
+  const T fscrit = k.friction * std::fabs(fn);
+  const T ft2 = ftx * ftx + fty * fty;
+  const bool slip = ft2 > fscrit * fscrit;
+  const T sc = fscrit / std::sqrt(ft2);
+  const T sftx = ftx * sc, sfty = fty * sc;
+  const T inv_kt = T(1) / kt;
+  hx = slip ? -(sftx + eta_t * vtx) * inv_kt : hx;
+  hy = slip ? -(sfty + eta_t * vty) * inv_kt : hy;
+  ftx = slip ? sftx : ftx;
+  fty = slip ? sfty : fty;
+  ContactOutputT<T> out;
+  out.hx = hx;
+  out.hy = hy;
+  out.hz = T(0);
+  out.fx = ftx;
+  out.fy = fty;
+  out.fz = fn;
+  out.cx = -fty;
+  out.cy = ftx;
+  out.cz = T(0);
+  out.fn = fn;
+  return out;
+}
+
 // The double-precision step (the reference model).
 [[gnu::always_inline]] inline ContactOutput hertz_mindlin(const ContactConstants& k, const ContactInput& c, double dt) {
   return hertz_mindlin_t<double>(k, c, dt);

@@ -71,6 +71,10 @@ bool Engine::particle_forces_then_first_half(double* max_disp2) {
 
 // Front (z = 0) and back (z = depth) walls, nearer one per particle:
 //   delta = R - z, n = +z   (z < depth/2)     delta = R - (depth - z), n = -z   (otherwise)
+// The back wall's contact is the front wall's in the mirror image z -> -z, which flips v_z,
+// w_x, w_y (w is an axial vector) and xi_z, and gives back F_z, tau_x, tau_y flipped: every
+// contact is then one with n = +e_z (hertz_mindlin_flat_t; negation is exact, so this is the
+// same arithmetic as with n = -e_z).
 // T: the working precision of the contact law (float with model.precision = mixed; the gap to
 // the wall is formed in double and rounded once).
 template <class T>
@@ -81,9 +85,9 @@ void Engine::depth_wall_forces(int begin, int end) {
   Particles& p = p_;
   const double* __restrict z = p.z.data();
   const double* __restrict vx = p.vx.data(); const double* __restrict vy = p.vy.data(); const double* __restrict vz = p.vz.data();
-  const double* __restrict wx = p.wx.data(); const double* __restrict wy = p.wy.data(); const double* __restrict wz = p.wz.data();
+  const double* __restrict wx = p.wx.data(); const double* __restrict wy = p.wy.data();
   double* __restrict fx = p.fx.data(); double* __restrict fy = p.fy.data(); double* __restrict fz = p.fz.data();
-  double* __restrict tx = p.tx.data(); double* __restrict ty = p.ty.data(); double* __restrict tz = p.tz.data();
+  double* __restrict tx = p.tx.data(); double* __restrict ty = p.ty.data();
   double* __restrict lo_x = p.wall_h[3 * kWallZLo].data();
   double* __restrict lo_y = p.wall_h[3 * kWallZLo + 1].data();
   double* __restrict lo_z = p.wall_h[3 * kWallZLo + 2].data();
@@ -95,21 +99,25 @@ void Engine::depth_wall_forces(int begin, int end) {
     const bool lo = z[i] < mid;
     const double delta = lo ? R - z[i] : R - (depth - z[i]);
     const bool touch = delta > 0.0;
-    const ContactInputT<T> c{T(0), T(0), lo ? T(1) : T(-1), static_cast<T>(touch ? delta : 0.0),
-                             static_cast<T>(vx[i]), static_cast<T>(vy[i]), static_cast<T>(vz[i]),
-                             Rt * static_cast<T>(wx[i]), Rt * static_cast<T>(wy[i]), Rt * static_cast<T>(wz[i]),
+    const T mirror = lo ? T(1) : T(-1);  // the back wall's contact seen in the mirror
+    const T wrx = Rt * static_cast<T>(wx[i]), wry = Rt * static_cast<T>(wy[i]);
+    const T hz_in = static_cast<T>(lo ? lo_z[i] : hi_z[i]);
+    const ContactInputT<T> c{T(0), T(0), T(1), static_cast<T>(touch ? delta : 0.0),
+                             static_cast<T>(vx[i]), static_cast<T>(vy[i]), lo ? static_cast<T>(vz[i]) : -static_cast<T>(vz[i]),
+                             lo ? wrx : -wrx, lo ? wry : -wry, T(0),
                              static_cast<T>(lo ? lo_x[i] : hi_x[i]), static_cast<T>(lo ? lo_y[i] : hi_y[i]),
-                             static_cast<T>(lo ? lo_z[i] : hi_z[i])};
-    const ContactOutputT<T> o = hertz_mindlin_t<T>(k, c, dt);
-    const double kx = touch ? o.hx : T(0), ky = touch ? o.hy : T(0), kz = touch ? o.hz : T(0);
+                             lo ? hz_in : -hz_in};
+    const ContactOutputT<T> o = hertz_mindlin_flat_t<T>(k, c, dt);
+    // xi stays in the wall's plane: its z component is zero (stored as +0)
+    const double kx = touch ? o.hx : T(0), ky = touch ? o.hy : T(0), kz = 0.0;
     lo_x[i] = lo ? kx : 0.0; lo_y[i] = lo ? ky : 0.0; lo_z[i] = lo ? kz : 0.0;
     hi_x[i] = lo ? 0.0 : kx; hi_y[i] = lo ? 0.0 : ky; hi_z[i] = lo ? 0.0 : kz;
     fx[i] += touch ? o.fx : 0.0;
     fy[i] += touch ? o.fy : 0.0;
-    fz[i] += touch ? o.fz : 0.0;
-    tx[i] -= touch ? Rt * o.cx : T(0);
-    ty[i] -= touch ? Rt * o.cy : T(0);
-    tz[i] -= touch ? Rt * o.cz : T(0);
+    fz[i] += touch ? mirror * o.fz : 0.0;
+    // tau = -R (n x F_t); its z component is zero for a flat wall
+    tx[i] -= touch ? mirror * (Rt * o.cx) : T(0);
+    ty[i] -= touch ? mirror * (Rt * o.cy) : T(0);
   }
 }
 

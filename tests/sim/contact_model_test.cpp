@@ -86,3 +86,62 @@ TEST(ContactModel, HistoryRotatedIntoTangentPlaneKeepsLength) {
 
 }  // namespace
 }  // namespace silo::sim
+
+namespace silo::sim {
+namespace {
+
+// The flat-wall form (n = +e_z, the terms n's zero components cancel left out) gives the general
+// law's forces, torques and history, bit for bit, on random contacts that stick and that slip,
+// with and without a history to rotate; and the back wall (n = -e_z) is its mirror image.
+template <class T>
+void check_flat_wall_matches_general(std::uint64_t seed) {
+  const ContactMaterial mat = make_material(1e5, 2.0 / 7.0, 0.66, 0.5);
+  const ContactConstantsT<T> k(make_contact_constants(mat, 0.5, 0.52));
+  std::uint64_t st = seed;
+  auto uniform = [&](double a, double b) {  // SplitMix64
+    st += 0x9E3779B97F4A7C15ull;
+    std::uint64_t z = st;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return static_cast<T>(a + (b - a) * static_cast<double>(z >> 11) * 0x1.0p-53);
+  };
+  int slipped = 0, rotated = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    ContactInputT<T> c{T(0), T(0), T(1), uniform(1e-6, 1e-2), uniform(-1, 1), uniform(-1, 1), uniform(-1, 1),
+                       uniform(-1, 1), uniform(-1, 1), uniform(-1, 1), uniform(-1e-3, 1e-3), uniform(-1e-3, 1e-3),
+                       trial % 3 == 0 ? T(0) : uniform(-1e-4, 1e-4)};
+    const T dt = T(1e-4);
+    const ContactOutputT<T> g = hertz_mindlin_t<T>(k, c, dt), f = hertz_mindlin_flat_t<T>(k, c, dt);
+    slipped += g.fx * g.fx + g.fy * g.fy > T(0.999) * (T(0.25) * g.fn * g.fn);
+    rotated += c.hz != T(0);
+    for (auto [a, b] : {std::pair{g.fx, f.fx}, {g.fy, f.fy}, {g.fz, f.fz}, {g.cx, f.cx}, {g.cy, f.cy},
+                        {g.hx, f.hx}, {g.hy, f.hy}, {g.fn, f.fn}})
+      ASSERT_EQ(a, b) << "trial " << trial;
+    EXPECT_EQ(g.cz, T(0));
+    EXPECT_EQ(g.hz, T(0));
+    // The back wall: n = -e_z, the same contact mirrored (v_z, w_x, w_y, xi_z flipped).
+    ContactInputT<T> m = c;
+    m.nz = T(-1);
+    m.vrz = -c.vrz;
+    m.wrx = -c.wrx;
+    m.wry = -c.wry;
+    m.hz = -c.hz;
+    const ContactOutputT<T> b = hertz_mindlin_t<T>(k, m, dt);
+    ASSERT_EQ(b.fx, f.fx);
+    ASSERT_EQ(b.fy, f.fy);
+    ASSERT_EQ(b.fz, -f.fz);
+    ASSERT_EQ(b.cx, -f.cx);
+    ASSERT_EQ(b.cy, -f.cy);
+    ASSERT_EQ(b.hx, f.hx);
+    ASSERT_EQ(b.hy, f.hy);
+  }
+  EXPECT_GT(slipped, 100);
+  EXPECT_GT(rotated, 1000);
+}
+
+TEST(ContactModel, FlatWallFormMatchesTheGeneralLawDouble) { check_flat_wall_matches_general<double>(1); }
+TEST(ContactModel, FlatWallFormMatchesTheGeneralLawFloat) { check_flat_wall_matches_general<float>(2); }
+
+}  // namespace
+}  // namespace silo::sim
