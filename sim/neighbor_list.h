@@ -7,6 +7,10 @@
 // "gather" index). So no force depends on memory order or thread count, and re-sorting the
 // particles or changing the number of threads leaves every bit of the result unchanged.
 // Histories survive rebuilds and re-sorting because they are looked up by the pair's tags.
+//
+// Design (speed): within each group of owners the pairs in contact at the build come first, so
+// that about a third of the kernel's 64-pair blocks hold no contact (Idle): the kernel only looks
+// at their distances, and a particle's sum leaves their (zero) results out while they stay so.
 #pragma once
 #include <cstdint>
 #include <vector>

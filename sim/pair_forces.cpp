@@ -1,10 +1,11 @@
-// Pair forces: one Hertz-Mindlin contact per listed pair into that pair's slots, then a gather
-// per particle in partner-tag order (neighbor_list.h explains why: bitwise independence of
+// Pair forces: one Hertz-Mindlin contact per listed pair into that pair's result line, then a
+// sum per particle in partner-tag order (neighbor_list.h explains why: bitwise independence of
 // thread count and memory order).
 //
 // The pair loop is written to vectorise: pairs that do not touch go through the same arithmetic
 // with the overlap set to zero (every force term is then zero) and their history is cleared, so
-// the loop has no branch. contact_model.h's branches are selects for the same reason.
+// the loop has no branch. contact_model.h's branches are selects for the same reason. Blocks of
+// pairs that held no contact at the last build (Idle, about a third) only look at the distances.
 #include <algorithm>
 #include <cmath>
 
@@ -17,10 +18,12 @@ namespace silo::sim {
 //   F_i = hertz_mindlin(...) (F_j = -F_i),  torque term T = -(R - delta/2) (n x F_t) on both.
 // The scenes are monodisperse: R* = R/2 and m* = m/2 for every pair (pair_k_).
 //
-// In blocks of kPairBlock pairs, two vector loops: the first gathers the two particles' state
-// and forms the contact's geometry and kinematics into small arrays on the stack (L1), the
-// second applies the contact law to them with contiguous loads only. One loop doing both needs
-// more live values than there are vector registers, and spills.
+// In blocks of kPairBlock pairs: (0) an Idle block's look at the distances; (1a) the two bodies'
+// state from the particle-major copy (kinematics.h), one 8-wide difference and sum per pair and an
+// 8 x 8 transpose per 8 pairs into small arrays on the stack (L1); (1b) the contact's geometry and
+// kinematics; (2) the contact law with contiguous loads only; (3) the results transposed into one
+// PairResult line per pair. One loop doing (1) and (2) needs more live values than there are
+// vector registers, and spills.
 //
 // T is the working precision of the contact law: double (the reference), or float with
 // model.precision = mixed (positions, velocities and the differences x_i - x_j stay double; the
@@ -39,7 +42,8 @@ struct alignas(64) PairBlock {
 }  // namespace
 
 // Planar (model.dimension = 2d): every z component (n_z, v_z, w_x, w_y, xi_z) is zero and is
-// given to the contact law as the constant 0, so the compiler drops the terms it multiplies.
+// given to the contact law as the constant 0. That saves their loads only: under IEEE rules the
+// compiler may not drop x * 0 (it is NaN for x = inf), so the products are still computed.
 void Engine::pair_forces() {
   const bool mixed = cfg_.precision == Precision::Mixed, planar = cfg_.dimension == Dimension::Strict2D;
   if (mixed)
@@ -208,7 +212,9 @@ void Engine::gather_pair_forces(int begin, int end) {
   const Vec8 side_sign[2] = {{1, 1, 1, 1, 1, 1, 0, 0}, {-1, -1, -1, 1, 1, 1, 0, 0}};
   const NeighborList& L = nl_;
   Particles& p = p_;
-  const double weight = -p_.mass.front() * gravity_;
+  // 0 - m g, not -(m g): +0 rather than -0 at G = 0 (so every sum starts at a value that adding a
+  // zero term leaves unchanged, and the busy lists may leave such terms out)
+  const double weight = 0.0 - p_.mass.front() * gravity_;
   const std::int32_t* __restrict start = L.gather_start.data();
   const std::int32_t* __restrict entries = L.gather_entry.data();
   const std::int32_t* __restrict busy_start = L.busy_start.data();
