@@ -96,7 +96,9 @@ TEST_P(Ladder, HardCasesAtTwentyG) {
       ASSERT_TRUE(std::isfinite(s.x[i]) && std::isfinite(s.vy[i]));
       EXPECT_GE(s.x[i], 0.0);
       EXPECT_LE(s.x[i], c.width_m);
-      if (c.dimension == Dimension::Strict2D) EXPECT_EQ(s.z[i], 0.5 * c.depth_m);
+      if (c.dimension == Dimension::Strict2D) {
+        EXPECT_EQ(s.z[i], 0.5 * c.depth_m);
+      }
     }
     EXPECT_LT(e.max_overlap_seen(), 1.0) << GetParam().name << " E = " << E;
     EXPECT_GT(e.exits().size(), 0u) << GetParam().name << " E = " << E;
