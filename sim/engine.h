@@ -71,6 +71,7 @@ class Engine {
 
   double kinetic_energy_j() const;      // translational + rotational, summed in tag order
   double max_overlap_ratio() const;     // max delta/R over pair and wall contacts at the last evaluation
+  double wall_overlap_ratio(std::size_t i) const;  // delta/R of particle i at its nearest wall
   double max_overlap_seen() const { return max_overlap_seen_; }
   std::uint64_t state_hash() const;     // hash of the tag-ordered state (positions, velocities, spins, histories)
   Snapshot snapshot() const;            // copy in tag order, with contact counts, overlaps, virials

@@ -47,14 +47,17 @@ double Engine::max_overlap_ratio() const {
     const double rmin = std::min(p_.radius[nl_.pi[k]], p_.radius[nl_.pj[k]]);
     m = std::max(m, 2.0 * nl_.result[k].half_delta / rmin);
   }
-  for (std::size_t i = 0; i < p_.size(); ++i) {
-    const double R = p_.radius[i];
-    double d = std::max(R - p_.x[i], R - (geom_.width - p_.x[i]));
-    if (geom_.has_depth_walls) d = std::max({d, R - p_.z[i], R - (geom_.depth - p_.z[i])});
-    d = std::max(d, R - closest_bottom(geom_, p_.x[i], p_.y[i]).distance);
-    m = std::max(m, d / R);
-  }
+  for (std::size_t i = 0; i < p_.size(); ++i) m = std::max(m, wall_overlap_ratio(i));
   return m;
+}
+
+// delta/R of particle i against the nearest wall (side, front/back, bottom or outlet edge).
+double Engine::wall_overlap_ratio(std::size_t i) const {
+  const double R = p_.radius[i];
+  double d = std::max(R - p_.x[i], R - (geom_.width - p_.x[i]));
+  if (geom_.has_depth_walls) d = std::max({d, R - p_.z[i], R - (geom_.depth - p_.z[i])});
+  d = std::max(d, R - closest_bottom(geom_, p_.x[i], p_.y[i]).distance);
+  return d / R;
 }
 
 std::uint64_t Engine::state_hash() const {
@@ -211,9 +214,20 @@ void Engine::check_state() {
         fail(nl_.tag_i[k], s.str());
       }
     }
+    // Otherwise a wall: the particle with the largest overlap (the lower tag on a tie).
+    std::size_t worst = 0;
+    double worst_ratio = -1.0;
+    for (std::size_t i = 0; i < p_.size(); ++i) {
+      const double r = wall_overlap_ratio(i);
+      if (r > worst_ratio || (r == worst_ratio && p_.tag[i] < p_.tag[worst])) {
+        worst = i;
+        worst_ratio = r;
+      }
+    }
     std::ostringstream s;
-    s << "is pressed into a wall by delta/R = " << ratio << ", beyond the contact model's range";
-    fail(-1, s.str());
+    s << "is pressed into a wall by delta/R = " << worst_ratio << " at x = (" << p_.x[worst] << ", " << p_.y[worst]
+      << ", " << p_.z[worst] << ") m, beyond the contact model's range";
+    fail(p_.tag[worst], s.str());
   }
   if (ratio > kHertzValidity && !warned_overlap_) {
     warned_overlap_ = true;
