@@ -4,6 +4,7 @@ add_library(silo_sim STATIC
   engine_state.cpp
   integrate.cpp
   pair_forces.cpp
+  kinematics.cpp
   wall_forces.cpp
   init_particles.cpp
   neighbor_list.cpp
