@@ -21,11 +21,6 @@ namespace {
 namespace fs = std::filesystem;
 using namespace silo::test;
 
-nlohmann::json read_json(const std::string& path) {
-  std::ifstream f(path);
-  return nlohmann::json::parse(f);
-}
-
 // Frames picked by simulated time (output.frame_times_s) are written, and match the baselines in
 // tests/app/baselines within 2% of pixels (a pixel differs when a channel is off by more than 12).
 // The run is deterministic, so only rasterisation differences of another machine's Mesa could move them.

@@ -2,11 +2,13 @@
 // the test's temp dir.
 #pragma once
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 namespace silo::test {
@@ -36,6 +38,12 @@ inline std::string fresh_dir(const std::string& name) {
   const std::string d = ::testing::TempDir() + "/" + name;
   std::filesystem::remove_all(d);
   return d;
+}
+
+// A JSON file written by a run (summary.json, accuracy.json).
+inline nlohmann::json read_json(const std::string& path) {
+  std::ifstream f(path);
+  return nlohmann::json::parse(f);
 }
 
 }  // namespace silo::test

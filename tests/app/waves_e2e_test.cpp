@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
-#include <fstream>
+#include <filesystem>
 
 #include "cli_support.h"
 
@@ -22,9 +22,8 @@ TEST(WavesEndToEnd, FrontsRiseBelowC0AndTheEstimatorsAgree) {
   const std::string out = fresh_dir("waves-e2e");
   const Result r = run_silo("run " + waves_scene() + " --no-render --quiet --out " + out);
   ASSERT_EQ(r.code, 0) << r.output;
-  std::ifstream f(out + "/summary.json");
-  ASSERT_TRUE(f) << "no summary.json";
-  const nlohmann::json j = nlohmann::json::parse(f);
+  ASSERT_TRUE(std::filesystem::exists(out + "/summary.json")) << "no summary.json";
+  const nlohmann::json j = read_json(out + "/summary.json");
   const nlohmann::json& w = j["waves"];
   const double c0 = j["derived"]["c0_m_per_s"].get<double>();
   EXPECT_NEAR(c0, std::sqrt(1e5), 1e-6);
