@@ -95,6 +95,18 @@ TEST(FlowMask, MasksFlowingBinsWithMarginAndHoldAndEmptyBins) {
   }
 }
 
+// The synthetic silo of the two tests below: 8 fronts at c every T from t = 0.3 s over silo_flow,
+// sampled every 3 ms for 2.4 s.
+namespace {
+constexpr double kSiloFrontSpeed = 300, kSiloFrontPeriod = 0.25;
+SpacetimeField silo_with_fronts() {
+  SynthGrid g;
+  g.dt_s = 3e-3;
+  g.n_times = 800;
+  return make_field(g, train(8, 0.3, kSiloFrontPeriod, kSiloFrontSpeed, -0.1), 0.02, 3, silo_flow(7));
+}
+}  // namespace
+
 TEST(FlowMask, FrontsAboveAStrongFlowingZoneKeepTheirSpeed) {
   // 8 fronts (−0.1 m/s, σ = 2 m) rise at 300 m/s every 0.25 s from t = 0.3 s through a silo whose
   // flowing zone (2 m/s down, speckle 0.5 m/s, top rising at 25 m/s from 10 m, a decelerating ramp
@@ -103,11 +115,8 @@ TEST(FlowMask, FrontsAboveAStrongFlowingZoneKeepTheirSpeed) {
   // correlation and the fronts' own fits each give c within 3 %, the two estimators agree within
   // their errors, every front is upward, all 8 are found, and f = 1/T = 4 Hz and λ = c T = 75 m (c/f
   // and the spacing) come out within 5 %.
-  const double c = 300, dt = 3e-3, period = 0.25;
-  SynthGrid g;
-  g.dt_s = dt;
-  g.n_times = 800;
-  const SpacetimeField f = make_field(g, train(8, 0.3, period, c, -0.1), 0.02, 3, silo_flow(7));
+  const double c = kSiloFrontSpeed, period = kSiloFrontPeriod;
+  const SpacetimeField f = silo_with_fronts();
   const WaveReport r = analyze_spacetime(f, real_run_config());
   EXPECT_EQ(r.n_fronts, 8);
   ASSERT_TRUE(r.slant_stack_speed_m_per_s.resolved) << r.slant_stack_speed_m_per_s.reason;
@@ -129,11 +138,8 @@ TEST(FlowMask, WithoutTheMaskTheFlowingZoneSpoilsTheGlobalSpeed) {
   // The same silo with the default settings (the tracker's own anomaly, no mask): the flowing zone's
   // speckle and ramp dominate the global estimators, so at least one of them is unresolved or more
   // than 10 % off. This is what the mask is for (and shows the case above is not trivially passed).
-  const double c = 300, dt = 3e-3, period = 0.25;
-  SynthGrid g;
-  g.dt_s = dt;
-  g.n_times = 800;
-  const SpacetimeField f = make_field(g, train(8, 0.3, period, c, -0.1), 0.02, 3, silo_flow(7));
+  const double c = kSiloFrontSpeed;
+  const SpacetimeField f = silo_with_fronts();
   TrackerConfig plain;
   plain.min_front_speed_m_per_s = 31.6;
   const WaveReport r = analyze_spacetime(f, plain);
