@@ -94,17 +94,27 @@ struct ContactConstantsT {
         kt_sqrt_reff(static_cast<T>(k.kt_sqrt_reff)), friction(static_cast<T>(k.friction)) {}
 };
 
+// The normal terms of a contact of overlap delta, shared by every form of the law below:
+//   s = sqrt(delta),  a = sqrt(R* delta),  F_ne = k_n a delta = kn_sqrt_reff s delta (k_n = (4/3) E*),
+//   eta_n = eta0 sqrt(m* k_n a) = eta_coeff sqrt(s)
+template <class T>
+struct HertzNormalTerms {
+  T s, fne, eta_n;
+};
+template <class T, class K>
+[[gnu::always_inline]] inline HertzNormalTerms<T> hertz_normal_terms(const K& k, T delta) {
+  const T s = std::sqrt(delta);
+  const T kna = k.kn_sqrt_reff * s;
+  return {s, kna * delta, k.eta_coeff * std::sqrt(s)};
+}
+
 // One Hertz-Mindlin contact step; the tangential history xi goes in with the input (c.h*) and
 // comes out with the result (out.h*). Values in and out, no pointers: loops over many contacts
 // (`omp simd`) then keep everything in vector registers.
 template <class T, class K>
 [[gnu::always_inline]] inline ContactOutputT<T> hertz_mindlin_t(const K& k, const ContactInputT<T>& c, T dt) {
-  // a = sqrt(R* delta);  normal elastic F_ne = k_n a delta with k_n = (4/3) E*
-  const T s = std::sqrt(c.delta);
-  const T kna = k.kn_sqrt_reff * s;
-  const T fne = kna * c.delta;
-  // eta_n = eta0 sqrt(m* k_n a);  F_n = F_ne - eta_n v_n
-  const T eta_n = k.eta_coeff * std::sqrt(s);
+  const auto [s, fne, eta_n] = hertz_normal_terms<T>(k, c.delta);
+  // F_n = F_ne - eta_n v_n
   const T vn = c.vrx * c.nx + c.vry * c.ny + c.vrz * c.nz;
   const T fn = fne - eta_n * vn;
 
@@ -170,10 +180,7 @@ template <class T, class K>
 // contact_model_test checks this).
 template <class T, class K>
 [[gnu::always_inline]] inline ContactOutputT<T> hertz_mindlin_flat_t(const K& k, const ContactInputT<T>& c, T dt) {
-  const T s = std::sqrt(c.delta);
-  const T kna = k.kn_sqrt_reff * s;
-  const T fne = kna * c.delta;
-  const T eta_n = k.eta_coeff * std::sqrt(s);
+  const auto [s, fne, eta_n] = hertz_normal_terms<T>(k, c.delta);
   const T vn = c.vrz;
   const T fn = fne - eta_n * vn;
   const T vtx = c.vrx - c.wry;
