@@ -17,6 +17,10 @@
 #include "sim/engine.h"
 
 namespace silo::sim {
+namespace {
+// The wall_touch bits of the side walls and the bottom.
+constexpr std::uint8_t kEdgeBits = (1u << kWallXLo) | (1u << kWallXHi) | (1u << kWallBottom);
+}  // namespace
 
 // The per-particle pass, in blocks of particles so that each block's forces stay in L1 between
 // the sum of its pair slots, its walls and the drag, and so that a step has one synchronisation
@@ -128,7 +132,6 @@ template void Engine::depth_wall_forces<float>(int, int);
 // of one now (none moves more than skin/2 between builds), or holding a history there.
 void Engine::find_edge_candidates() {
   const double R = cfg_.radius_m(), reach = R + cfg_.skin_m;
-  constexpr std::uint8_t kEdgeBits = (1u << kWallXLo) | (1u << kWallXHi) | (1u << kWallBottom);
   edge_candidates_.clear();
   for (int i = 0; i < static_cast<int>(p_.size()); ++i)
     if (p_.x[i] < reach || p_.x[i] > geom_.width - reach || p_.y[i] < reach || (p_.wall_touch[i] & kEdgeBits))
@@ -142,7 +145,6 @@ void Engine::edge_wall_forces(int begin, int end) {
   const SiloGeometry g = geom_;
   const ContactConstants k = wall_k_;
   const double dt = cfg_.dt_s, R = cfg_.radius_m();
-  constexpr std::uint8_t kEdgeBits = (1u << kWallXLo) | (1u << kWallXHi) | (1u << kWallBottom);
   const auto first = std::lower_bound(edge_candidates_.begin(), edge_candidates_.end(), begin);
   for (auto it = first; it != edge_candidates_.end() && *it < end; ++it) {
     const int i = *it;
