@@ -12,6 +12,7 @@ add_library(silo_analysis STATIC
   front_statistics.cpp
   global_field.cpp
   json.cpp
+  run_wave_config.cpp
   lag_correlation.cpp
   packing.cpp
   peak.cpp

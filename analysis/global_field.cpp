@@ -10,7 +10,7 @@ GlobalField::GlobalField(std::size_t n_bins, const TrackerConfig& cfg)
       warmup_(cfg.warmup_samples),
       remove_block_mean_(cfg.remove_block_mean),
       anomaly_(n_bins, cfg.mean_time_constant_samples, cfg.scale_floor_fraction),
-      mask_(n_bins, cfg.flow_mask_speed_m_per_s, cfg.flow_mask_margin_bins, cfg.flow_mask_hold_samples) {
+      mask_(n_bins, cfg.flow_mask_speed_m_per_s, cfg.flow_mask_margin_bins, cfg.flow_mask_hold_samples, cfg.region) {
   if (cfg.detrend_half_window_samples > 0)
     baseline_ = std::make_unique<CentredBaseline>(n_bins, cfg.detrend_half_window_samples);
 }

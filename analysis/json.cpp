@@ -42,6 +42,9 @@ nlohmann::json to_json(const Front& f, bool with_trajectory) {
 
 nlohmann::json to_json(const WaveReport& r, bool with_trajectories) {
   nlohmann::json j;
+  j["kind"] = r.kind;
+  j["region"] = r.kind == "flow" ? "inside the flowing column (the paper's waves)"
+                                 : "the static packing above the flowing zone (the opening front and its traces)";
   j["n_columns"] = r.n_columns;
   j["sample_interval_s"] = num(r.sample_interval_s);
   j["bin_height_m"] = num(r.bin_height_m);
@@ -52,6 +55,7 @@ nlohmann::json to_json(const WaveReport& r, bool with_trajectories) {
   j["dominant_polarity"] = r.dominant_polarity;
   put_measured(j, "speed", "m_per_s", r.speed_m_per_s);
   j["estimators_agree"] = r.estimators_agree;
+  j["speed_over_c0"] = num(r.speed_over_c0);
   put_measured(j, "slant_stack_speed", "m_per_s", r.slant_stack_speed_m_per_s);
   put_measured(j, "lag_speed", "m_per_s", r.lag_speed_m_per_s);
   put_measured(j, "front_speed", "m_per_s", r.front_speed_m_per_s);

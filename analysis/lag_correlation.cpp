@@ -145,7 +145,7 @@ LagCorrelation::Fit LagCorrelation::fit(const std::vector<std::vector<double>>& 
   return f;
 }
 
-Measured LagCorrelation::estimate_bins_per_sample(double u_floor) const {
+Measured LagCorrelation::estimate_bins_per_sample(double u_floor, double u_ceiling) const {
   // Sum over groups for the value.
   auto c_sum = c_[0], n_sum = n_[0];
   for (std::size_t g = 1; g < c_.size(); ++g)
@@ -155,6 +155,7 @@ Measured LagCorrelation::estimate_bins_per_sample(double u_floor) const {
   if (!total.ok) return Measured::unresolved("lag correlation: no significant upward lag between heights");
   const double u = 1.0 / total.samples_per_bin;
   if (u < u_floor) return Measured::unresolved("lag correlation: the lag found is slower than the minimum front speed");
+  if (u > u_ceiling) return Measured::unresolved("lag correlation: the lag found is faster than any front can be (c > 1.2 c0)");
   // Scatter of the groups' speeds.
   std::vector<double> us;
   for (std::size_t g = 0; g < c_.size(); ++g) {

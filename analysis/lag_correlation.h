@@ -32,7 +32,7 @@ class LagCorrelation {
   void add(const ColumnRing& ring, const ColumnRing& weight);
   // Speed in bins per sample (unresolved if no significant upward lag is found, or if it is slower
   // than u_floor).
-  Measured estimate_bins_per_sample(double u_floor = 0) const;
+  Measured estimate_bins_per_sample(double u_floor = 0, double u_ceiling = 1e300) const;
 
  private:
   struct Fit {

@@ -40,6 +40,7 @@ std::vector<Ridge> detect_ridges(const std::vector<double>& z, const std::vector
     }
     const double prominence = wj - base;
     if (prominence < p.threshold) continue;
+    if (std::abs(anomaly[j]) < p.min_amplitude_m_per_s) continue;  // below the bin's noise floor in m/s
     // Parabola through (j−1, j, j+1): offset δ = ½ (w₋ − w₊) / (w₋ − 2w₀ + w₊), |δ| ≤ ½.
     double delta = 0;
     if (j > 0 && j + 1 < nb) {

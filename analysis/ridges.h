@@ -25,6 +25,7 @@ struct RidgeParams {
   int prominence_bins = 6;       // half-window of the prominence bases
   int suppression_bins = 3;      // non-maximum suppression radius
   int smooth_bins = 1;           // box smoothing half-width (0 = none)
+  double min_amplitude_m_per_s = 0;  // the raw anomaly at the ridge must reach this too (0 = off)
 };
 
 // Ridges of polarity (+1 or −1) in z (normalised anomaly); anomaly (m/s) gives the amplitudes.

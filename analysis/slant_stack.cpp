@@ -127,14 +127,20 @@ SlantStack::Peak SlantStack::find_peak(const std::vector<double>& m, std::size_t
   return p;
 }
 
-Measured SlantStack::estimate_bins_per_sample(double u_floor) const {
-  const std::vector<double> m = excess();
+Measured SlantStack::estimate_bins_per_sample(double u_floor, double u_ceiling) const {
+  // Trial speeds searched: u_floor ≤ u ≤ u_ceiling (the curves are cut at the ceiling, so a peak at
+  // or beyond it is not an interior peak).
+  std::size_t end = u_.size();
+  while (end > 0 && u_[end - 1] > u_ceiling) --end;
+  std::vector<double> m = excess();
+  m.resize(end);
   std::size_t first = 0;
-  while (first < u_.size() && u_[first] < u_floor) ++first;
+  while (first < end && u_[first] < u_floor) ++first;
   const Peak total = find_peak(m, first);
   if (!total.ok) return Measured::unresolved("slant stack: no significant interior peak in the searched speed range");
   // Per-block peaks near the global one (within 3 half-widths), for height blocks and for time blocks.
-  auto near_peak = [&](const std::vector<double>& mb, std::vector<double>& out) {
+  auto near_peak = [&](std::vector<double> mb, std::vector<double>& out) {
+    mb.resize(end);
     const Peak pb = find_peak(mb, first);
     if (pb.ok && std::abs(std::log(pb.u / total.u)) < 3 * std::max(total.hwhm_log, 1e-3)) out.push_back(pb.u);
   };
@@ -151,7 +157,7 @@ Measured SlantStack::estimate_bins_per_sample(double u_floor) const {
     near_peak(mt, us_time);
   }
   const std::vector<double>& us = us_time.size() > us_height.size() ? us_time : us_height;
-  const double grid_floor = total.u * (u_[1] / u_[0] - 1.0) / 4.0;
+  const double grid_floor = total.u * (u_[1] / u_[0] - 1.0) / 4.0;  // a quarter grid step
   double err;
   if (us.size() >= 3) {
     double mean, sd;

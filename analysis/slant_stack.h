@@ -38,7 +38,7 @@ class SlantStack {
   void add(const ColumnRing& ring, const ColumnRing& weight);
   // Peak speed in bins per sample among trial speeds ≥ u_floor (unresolved if there is no interior,
   // significant peak).
-  Measured estimate_bins_per_sample(double u_floor = 0) const;
+  Measured estimate_bins_per_sample(double u_floor = 0, double u_ceiling = 1e300) const;
   // Trial speeds (bins/sample) and the mean excess energy at each (for plots and tests).
   const std::vector<double>& grid() const { return u_; }
   // Mean excess energy per line at each trial speed, summed over blocks.

@@ -77,6 +77,13 @@ bool TrackLinker::confirmable(const Track& tr) const {
   if (!tr.line(a, b) || !(b > 0) || b < cfg_.min_front_speed_m_per_s) return false;
   const double span = b * (tr.last_t - tr.first_t);
   if (span < cfg_.min_span_bins * bin_m_) return false;
+  if (cfg_.max_front_speed_m_per_s > 0 && b > cfg_.max_front_speed_m_per_s) return false;
+  if (cfg_.causal_speed_m_per_s > 0) {
+    // Born inside the reach of the outlet: h_birth ≤ h_source + c_max (t_birth − t_open).
+    const double birth_h = a + b * (tr.first_t - tr.t0);
+    const double reach = cfg_.causal_origin_height_m + cfg_.causal_speed_m_per_s * (tr.first_t - cfg_.causal_origin_time_s);
+    if (birth_h > reach) return false;
+  }
   const double err = tr.speed_error();
   return !(err > 0) || b / err >= cfg_.min_speed_significance;
 }
@@ -182,10 +189,20 @@ Front TrackLinker::to_front(const Track& tr, bool live) const {
   return f;
 }
 
+bool TrackLinker::too_fast(const Front& f) const {
+  return cfg_.max_front_speed_m_per_s > 0 && f.speed_m_per_s > cfg_.max_front_speed_m_per_s;
+}
+
 std::vector<Front> TrackLinker::fronts() const {
-  std::vector<Front> out = finished_;
+  // A track confirmed at a plausible speed that ended faster than any front can be is not a front.
+  std::vector<Front> out;
+  for (const Front& f : finished_)
+    if (!too_fast(f)) out.push_back(f);
   for (const Track& tr : tracks_)
-    if (tr.id >= 0) out.push_back(to_front(tr, true));
+    if (tr.id >= 0) {
+      Front f = to_front(tr, true);
+      if (!too_fast(f)) out.push_back(std::move(f));
+    }
   std::sort(out.begin(), out.end(), [](const Front& a, const Front& b) { return a.id < b.id; });
   return out;
 }
@@ -196,6 +213,7 @@ std::vector<LiveFront> TrackLinker::live_fronts() const {
     if (tr.id < 0) continue;
     double a, b;
     tr.line(a, b);
+    if (cfg_.max_front_speed_m_per_s > 0 && b > cfg_.max_front_speed_m_per_s) continue;
     LiveFront lf;
     lf.id = tr.id;
     lf.polarity = tr.polarity;

@@ -65,6 +65,7 @@ class TrackLinker {
   Front to_front(const Track& tr, bool live) const;
   void step_polarity(double t, const std::vector<Ridge>& ridges, int polarity);
   bool confirmable(const Track& tr) const;
+  bool too_fast(const Front& f) const;
 
   TrackerConfig cfg_;
   double bin_m_;

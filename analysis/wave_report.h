@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "analysis/flow_mask.h"
+
 namespace silo::analysis {
 
 inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -69,6 +71,9 @@ struct LiveFront {
 
 // Everything the wave analysis measures from a spacetime field.
 struct WaveReport {
+  // Which wave this is: "flow" (the paper's waves, in the flowing column) or "static_front" (the opening
+  // front and the traces in the static packing above the flowing zone); TrackerConfig::region.
+  std::string kind = "flow";
   // Input description.
   std::int64_t n_columns = 0;              // columns seen
   double sample_interval_s = kNaN;         // median interval between columns
@@ -86,6 +91,7 @@ struct WaveReport {
   Measured lag_speed_m_per_s;              // estimator 2: cross-correlation lag between heights
   Measured speed_m_per_s;                  // the run's wave speed (inverse-variance mean of the two)
   bool estimators_agree = false;           // |c1 − c2| ≤ 2 sqrt(σ1² + σ2²) (false if either is unresolved)
+  double speed_over_c0 = kNaN;             // c / c0 with c0 = TrackerConfig::expected_speed_m_per_s (NaN if either is unknown)
   // Frequency and wavelength.
   double reference_height_m = kNaN;        // height at which front passages are counted
   Measured passage_frequency_hz;           // fronts per second passing the reference height
@@ -97,6 +103,12 @@ struct WaveReport {
   std::int64_t n_detections = 0;           // ridge detections (all, before linking)
   std::int64_t n_orphan_strong_detections = 0;  // strong ridges that never joined a confirmed front
   std::vector<std::string> notes;          // human-readable remarks (why something is unresolved, etc.)
+};
+
+// The two kinds of wave of a run, each measured in its own region (run_wave_config.h).
+struct RunWaves {
+  WaveReport flow;                         // the paper's c, f, λ: traces inside the moving column
+  WaveReport static_front;                 // the opening front and the static-packing traces above it
 };
 
 // Tunable parameters of the tracker (the defaults suit fields normalised per bin; see docs/analysis.md).
@@ -143,6 +155,24 @@ struct TrackerConfig {
   // Find the fronts in that same field instead of the tracker's own anomaly (live fronts then lag by
   // detrend_half_window_samples columns).
   bool track_global_field = false;
+  // Which region those read: the static packing (the opening front and its traces) or the flowing
+  // column (the paper's flow waves); flow_mask.h.
+  FieldRegion region = FieldRegion::Static;
+  // What can exist (0 = off). A front faster than max_front_speed_m_per_s is not a pressure front (c0 is
+  // the solid's own sound speed; granular fronts are slower), and the global estimators search no
+  // faster. A front born above causal_origin_height_m + causal_speed_m_per_s · (t − causal_origin_time_s)
+  // lies where no disturbance from the outlet can have reached: settle ringing or noise, not a front.
+  double max_front_speed_m_per_s = 0;
+  double causal_speed_m_per_s = 0;
+  double causal_origin_height_m = 0;       // the outlet's own size (the source region)
+  double causal_origin_time_s = 0;         // the opening
+  // The noise level a detection must stand out from: |anomaly| ≥ this (m/s) as well as the threshold in
+  // scales (0 = off). A field that is smooth in time has a detrended residual of exactly zero and a robust
+  // scale of ~0; any wiggle there would otherwise be a many-sigma "ridge".
+  double min_amplitude_m_per_s = 0;
+  // The global estimators report only once a front is confirmed (off for the flowing column, where the
+  // waves are traces in speckle that the slant stack and the lag correlation see but no single track follows).
+  bool speed_needs_fronts = true;
   // Frequency.
   int min_fronts_for_frequency = 3;        // passages needed for a passage frequency
   // Optional hint, e.g. the scene's c0 = sqrt(E/ρ): only used to warn when it exceeds the trackable speed.

@@ -75,7 +75,8 @@ void WaveTracker::add_column(double time_s, std::span<const double> vy) {
 void WaveTracker::track(double time_s, const std::vector<double>& z, const std::vector<double>& a) {
   // Fronts: ridges of both polarities, linked into tracks.
   ++tracked_columns_;
-  const RidgeParams rp{cfg_.threshold, cfg_.prominence_bins, cfg_.suppression_bins, cfg_.smooth_bins};
+  const RidgeParams rp{cfg_.threshold, cfg_.prominence_bins, cfg_.suppression_bins, cfg_.smooth_bins,
+                       cfg_.min_amplitude_m_per_s};
   const double h0 = heights_m_.front();
   std::vector<Ridge> pos, neg;
   if (tracked_columns_ > cfg_.warmup_samples) {
@@ -92,6 +93,7 @@ double WaveTracker::sample_interval() const { return intervals_.empty() ? kNaN :
 
 WaveReport WaveTracker::report() const {
   WaveReport r;
+  r.kind = cfg_.region == FieldRegion::Flowing ? "flow" : "static_front";
   r.n_columns = columns_;
   r.sample_interval_s = sample_interval();
   r.bin_height_m = bin_m_;
@@ -133,39 +135,47 @@ WaveReport WaveTracker::report() const {
 
   r.front_speed_m_per_s = dom.empty() ? Measured::unresolved(no_front_reason) : mean_front_speed(dom);
 
-  // Global speed (never without at least one confirmed front).
-  if (dom.empty()) {
+  // Global speed (never without at least one confirmed front, unless the region's fronts are not
+  // trackable one by one, as in the flowing column's speckle: TrackerConfig::speed_needs_fronts).
+  const bool global_ok = !dom.empty() || !cfg_.speed_needs_fronts;
+  if (!global_ok) {
     r.slant_stack_speed_m_per_s = r.lag_speed_m_per_s = r.speed_m_per_s = Measured::unresolved(no_front_reason);
   } else {
     const double u_floor = cfg_.min_front_speed_m_per_s * dt / bin_m_;
-    r.slant_stack_speed_m_per_s = to_speed(stack_->estimate_bins_per_sample(u_floor), bin_m_, dt);
-    r.lag_speed_m_per_s = to_speed(lag_->estimate_bins_per_sample(u_floor), bin_m_, dt);
+    const double u_ceiling = cfg_.max_front_speed_m_per_s > 0 ? cfg_.max_front_speed_m_per_s * dt / bin_m_ : 1e300;
+    r.slant_stack_speed_m_per_s = to_speed(stack_->estimate_bins_per_sample(u_floor, u_ceiling), bin_m_, dt);
+    r.lag_speed_m_per_s = to_speed(lag_->estimate_bins_per_sample(u_floor, u_ceiling), bin_m_, dt);
     const Measured& a = r.slant_stack_speed_m_per_s;
     const Measured& b = r.lag_speed_m_per_s;
+    // A speed only when the two independent estimators, reading the same field, agree:
+    // |c1 − c2| ≤ 2 sqrt(σ1² + σ2²); then the inverse-variance mean c = Σ c_i/σ_i² / Σ 1/σ_i², σ = (Σ 1/σ_i²)^(−1/2).
     if (a.resolved && b.resolved) {
-      // Inverse-variance mean: c = Σ c_i/σ_i² / Σ 1/σ_i²,  σ = (Σ 1/σ_i²)^(−1/2).
-      const double wa = 1.0 / (a.error * a.error), wb = 1.0 / (b.error * b.error);
-      r.speed_m_per_s = Measured::of((wa * a.value + wb * b.value) / (wa + wb), 1.0 / std::sqrt(wa + wb));
       r.estimators_agree = std::abs(a.value - b.value) <= 2.0 * std::hypot(a.error, b.error);
-      if (!r.estimators_agree)
-        r.notes.push_back("speed estimators disagree: slant stack " + fmt(a.value) + " ± " + fmt(a.error) +
-                          " m/s, lag correlation " + fmt(b.value) + " ± " + fmt(b.error) + " m/s");
-    } else if (a.resolved || b.resolved) {
-      r.speed_m_per_s = a.resolved ? a : b;
-      r.notes.push_back(std::string("speed from one estimator only (") + (a.resolved ? b.reason : a.reason) + ")");
+      if (r.estimators_agree) {
+        const double wa = 1.0 / (a.error * a.error), wb = 1.0 / (b.error * b.error);
+        r.speed_m_per_s = Measured::of((wa * a.value + wb * b.value) / (wa + wb), 1.0 / std::sqrt(wa + wb));
+      } else {
+        r.speed_m_per_s = Measured::unresolved("estimators disagree (slant stack " + fmt(a.value) + " ± " + fmt(a.error) +
+                                               " m/s vs lag correlation " + fmt(b.value) + " ± " + fmt(b.error) + " m/s)");
+        r.notes.push_back("speed unresolved: " + r.speed_m_per_s.reason);
+      }
     } else {
-      r.speed_m_per_s = r.front_speed_m_per_s;
-      r.notes.push_back("speed from the tracked fronts only: " + a.reason + "; " + b.reason);
+      r.speed_m_per_s = Measured::unresolved(std::string("only one estimator resolved (") + (a.resolved ? b.reason : a.reason) + ")");
+      if (!a.resolved && !b.resolved) r.speed_m_per_s = Measured::unresolved(a.reason + "; " + b.reason);
+      r.notes.push_back("speed unresolved: " + r.speed_m_per_s.reason);
     }
   }
 
+  if (r.speed_m_per_s.resolved) r.speed_over_c0 = r.speed_m_per_s.value / cfg_.expected_speed_m_per_s;
+
   // Frequency and wavelength from the dominant fronts.
   r.reference_height_m = reference_height(dom, heights_m_);
-  if (dom.empty()) {
+  if (!global_ok) {
     r.passage_frequency_hz = r.spectral_frequency_hz = Measured::unresolved(no_front_reason);
   } else {
-    r.passage_frequency_hz = passage_frequency(dom, r.reference_height_m, dt, cfg_.min_fronts_for_frequency);
-    if (dom.size() < 2) {
+    r.passage_frequency_hz = dom.empty() ? Measured::unresolved(no_front_reason)
+                                         : passage_frequency(dom, r.reference_height_m, dt, cfg_.min_fronts_for_frequency);
+    if (dom.size() < 2 && cfg_.speed_needs_fronts) {
       r.spectral_frequency_hz = Measured::unresolved("spectral frequency: needs at least two fronts");
     } else {
       const Measured f = spectrum_->estimate_cycles_per_sample();

@@ -28,12 +28,16 @@ int analyze_command(const GlobalOptions&, const std::string& file, bool json) {
   const auto attributes = reader.read_scene_attributes();
   std::optional<Scene> scene;
   if (!attributes.empty() && reader.written_by_silo()) scene = scene_from_attributes(attributes, file);
-  const analysis::WaveReport waves = analysis::analyze_spacetime(field, scene ? tracker_config(*scene) : analysis::TrackerConfig{});
+  // Both kinds of wave, as silo run measures them: the flow waves ("waves") and the static front.
+  const analysis::WaveReport waves = analysis::analyze_spacetime(field, scene ? flow_wave_config(*scene) : analysis::TrackerConfig{});
+  const analysis::WaveReport waves_static =
+      analysis::analyze_spacetime(field, scene ? static_front_config(*scene) : analysis::TrackerConfig{});
   nlohmann::json j;
   j["file"] = file;
   j["spacetime"] = {{"columns", field.n_times()}, {"heights", field.n_heights()}};
   if (!warning.empty()) j["warning"] = warning;
   j["waves"] = analysis::to_json(waves);
+  j["waves_static"] = analysis::to_json(waves_static);
   const store::ExitRecords exits = reader.read_exits();
   analysis::RateFit rate;
   if (!exits.time_s.empty()) {
@@ -54,12 +58,15 @@ int analyze_command(const GlobalOptions&, const std::string& file, bool json) {
   };
   std::printf("silo analyze %s: %zu columns x %zu heights\n", file.c_str(), field.n_times(), field.n_heights());
   if (!warning.empty()) std::printf("  warning: %s\n", warning.c_str());
-  std::printf("  fronts:      %d\n", waves.n_fronts);
-  std::printf("  speed:       %s (slant stack %s; lag %s; %s)\n", m(waves.speed_m_per_s, "m/s").c_str(),
-              m(waves.slant_stack_speed_m_per_s, "m/s").c_str(), m(waves.lag_speed_m_per_s, "m/s").c_str(),
-              waves.estimators_agree ? "they agree" : "they DISAGREE beyond their errors, or one is unresolved");
-  std::printf("  frequency:   %s\n", m(waves.frequency_hz, "Hz").c_str());
-  std::printf("  wavelength:  %s\n", m(waves.wavelength_m, "m").c_str());
+  for (const analysis::WaveReport* w : {&waves, &waves_static}) {
+    std::printf("  %s:\n", w->kind == "flow" ? "flow waves (in the flowing column)" : "static front (above the flowing zone)");
+    std::printf("    fronts:      %d\n", w->n_fronts);
+    std::printf("    speed:       %s (slant stack %s; lag %s; %s)\n", m(w->speed_m_per_s, "m/s").c_str(),
+                m(w->slant_stack_speed_m_per_s, "m/s").c_str(), m(w->lag_speed_m_per_s, "m/s").c_str(),
+                w->estimators_agree ? "they agree" : "they DISAGREE beyond their errors, or one is unresolved");
+    std::printf("    frequency:   %s\n", m(w->frequency_hz, "Hz").c_str());
+    std::printf("    wavelength:  %s\n", m(w->wavelength_m, "m").c_str());
+  }
   if (!exits.time_s.empty())
     std::printf("  discharge:   %zu particles; rate %s\n", exits.time_s.size(),
                 rate.valid ? (std::to_string(rate.rate_per_s) + " +- " + std::to_string(rate.rate_err_per_s) + " /s").c_str()

@@ -26,14 +26,33 @@ int render_command(const GlobalOptions& g, const std::string& file, const std::s
   render::RunRenderSink sink(out.path(), render_options(scene));
   const double vy = vy_range_m_per_s(scene);
   render::FrameLabels labels = scene_labels(scene);
+  // Every stored front of both kinds (flow waves "F", static front "S"), as finished fronts.
   std::vector<render::FrontMark> marks;
-  if (auto waves = reader.read_waves()) {
-    for (const auto& f : waves->fronts)
-      marks.push_back({static_cast<int>(f.id), f.birth_time_s, f.birth_height_m, f.speed_m_per_s, f.speed_err_m_per_s, f.end_time_s, std::nan(""), false});
+  auto add_marks = [&](const store::WavesRecord& w, const char* prefix) {
+    for (const auto& f : w.fronts) {
+      render::FrontMark m;
+      m.id = static_cast<int>(f.id);
+      m.tag_prefix = prefix;
+      m.polarity = static_cast<int>(f.polarity);
+      m.birth_time_s = f.birth_time_s;
+      m.birth_height_m = f.birth_height_m;
+      m.speed_m_per_s = f.speed_m_per_s;
+      m.speed_err_m_per_s = f.speed_err_m_per_s;
+      m.last_time_s = f.end_time_s;
+      marks.push_back(m);
+    }
+  };
+  if (auto waves = reader.read_waves(store::layout::kWaves)) {
+    add_marks(*waves, "F");
     labels.speed_m_per_s = waves->summary.speed_m_per_s;
     labels.speed_err_m_per_s = waves->summary.speed_err_m_per_s;
     labels.frequency_hz = waves->summary.frequency_hz;
     labels.frequency_err_hz = waves->summary.frequency_err_hz;
+  }
+  if (auto waves = reader.read_waves(store::layout::kWavesStatic)) {
+    add_marks(*waves, "S");
+    labels.static_speed_m_per_s = waves->summary.speed_m_per_s;
+    labels.static_speed_err_m_per_s = waves->summary.speed_err_m_per_s;
   }
   const std::size_t nh = field.n_heights();
   for (const auto& info : frames) {
@@ -51,8 +70,15 @@ int render_command(const GlobalOptions& g, const std::string& file, const std::s
     in.spacetime.vmax_m_per_s = vy;
     in.spacetime.t_axis_min_s = 0.0;
     in.spacetime.t_axis_max_s = scene.sim.drain_time_s;
-    for (const auto& m : marks)
-      if (m.birth_time_s <= info.time_s) in.fronts.push_back(m);
+    // The fronts as the run saw them at this time: born before it; still live if they lasted beyond it.
+    for (render::FrontMark m : marks) {
+      if (m.birth_time_s > info.time_s) continue;
+      if (m.last_time_s > info.time_s) {
+        m.live = true;
+        m.last_time_s = info.time_s;
+      }
+      in.fronts.push_back(m);
+    }
     sink.add_frame(std::move(in));
   }
   render::SpacetimeField whole;

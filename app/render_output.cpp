@@ -40,7 +40,17 @@ RenderOutput::RenderOutput(const Scene& scene, OutputDir& out, std::vector<doubl
   sink_ = std::make_unique<render::RunRenderSink>(out.path(), render_options(scene));
 }
 
-void RenderOutput::consume(const Frame& f, const analysis::WaveTracker& tracker) {
+namespace {
+// Every front of both reports as drawn: the flow waves' fronts tagged "F", the static front's "S"
+// (the ids of summary.json's "waves" and "waves_static").
+std::vector<render::FrontMark> front_marks(const analysis::RunWaves& w) {
+  std::vector<render::FrontMark> marks = render::to_front_marks(w.flow, "F");
+  for (const render::FrontMark& m : render::to_front_marks(w.static_front, "S")) marks.push_back(m);
+  return marks;
+}
+}  // namespace
+
+void RenderOutput::consume(const Frame& f, const WaveTrackers& trackers) {
   for (const auto& c : f.columns) history_.add(c);
   if (!f.draw || !f.snapshot) return;
   render::FrameInput in = render::make_frame_input(*f.snapshot, scene_.sim);
@@ -55,24 +65,15 @@ void RenderOutput::consume(const Frame& f, const analysis::WaveTracker& tracker)
   in.spacetime.t_axis_min_s = 0.0;
   in.spacetime.t_axis_max_s = scene_.sim.drain_time_s;
   in.labels = scene_labels(scene_);
-  // The live fronts and their current speeds (the global estimate is for the summary).
-  double sum_w = 0, sum = 0;
-  for (const auto& lf : tracker.live_fronts()) {
-    in.fronts.push_back(render::to_front_mark(lf));
-    if (std::isfinite(lf.speed_err_m_per_s) && lf.speed_err_m_per_s > 0) {
-      const double w = 1.0 / (lf.speed_err_m_per_s * lf.speed_err_m_per_s);
-      sum_w += w;
-      sum += w * lf.speed_m_per_s;
-    }
-  }
-  if (sum_w > 0) {
-    in.labels.speed_m_per_s = sum / sum_w;
-    in.labels.speed_err_m_per_s = 1.0 / std::sqrt(sum_w);
-  }
+  // The tracker's state now: the running estimates with their errors (what summary.json will say at
+  // the last frame), the live fronts and the finished ones.
+  const analysis::RunWaves now = trackers.report();
+  render::set_wave_labels(now, &in.labels);
+  in.fronts = front_marks(now);
   sink_->add_frame(std::move(in));
 }
 
-void RenderOutput::finish(const analysis::WaveReport& report) {
+void RenderOutput::finish(const analysis::RunWaves& report) {
   render::SpacetimeField field;
   field.times_s = history_.times_s();
   field.heights_m = history_.heights_m();
@@ -81,7 +82,7 @@ void RenderOutput::finish(const analysis::WaveReport& report) {
   field.vmax_m_per_s = vy_range_;
   render::FrameLabels l = scene_labels(scene_);
   render::set_wave_labels(report, &l);
-  sink_->finish(field, render::to_front_marks(report), l);
+  sink_->finish(field, front_marks(report), l);
 }
 
 }  // namespace silo::app

@@ -18,8 +18,8 @@ render::FrameLabels scene_labels(const Scene& scene);
 class RenderOutput : public FrameSink {
  public:
   RenderOutput(const Scene& scene, OutputDir& out, std::vector<double> heights_m);
-  void consume(const Frame& f, const analysis::WaveTracker& tracker) override;
-  void finish(const analysis::WaveReport& report) override;
+  void consume(const Frame& f, const WaveTrackers& trackers) override;
+  void finish(const analysis::RunWaves& report) override;
   void replay(const Frame& f) override {
     for (const auto& c : f.columns) history_.add(c);
   }

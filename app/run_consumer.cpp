@@ -5,23 +5,29 @@
 namespace silo::app {
 
 RunConsumer::RunConsumer(const Scene& scene, std::vector<double> heights_m)
-    : tracker_(std::move(heights_m), tracker_config(scene)) {}
+    : flow_(heights_m, flow_wave_config(scene)), static_front_(std::move(heights_m), static_front_config(scene)) {}
+
+void RunConsumer::add_columns(const Frame& f) {
+  for (const auto& c : f.columns) {
+    flow_.add_column(c);
+    static_front_.add_column(c);
+  }
+  for (const auto& e : f.exits) exit_times_s_.push_back(e.time_s);
+}
 
 void RunConsumer::consume(const Frame& f) {
-  for (const auto& c : f.columns) tracker_.add_column(c);
-  for (const auto& e : f.exits) exit_times_s_.push_back(e.time_s);
+  add_columns(f);
   if (f.draw) ++frames_drawn_;
-  for (auto& s : sinks_) s->consume(f, tracker_);
+  for (auto& s : sinks_) s->consume(f, trackers());
 }
 
 void RunConsumer::replay(const Frame& f) {
-  for (const auto& c : f.columns) tracker_.add_column(c);
-  for (const auto& e : f.exits) exit_times_s_.push_back(e.time_s);
+  add_columns(f);
   for (auto& s : sinks_) s->replay(f);
 }
 
-analysis::WaveReport RunConsumer::finish() {
-  analysis::WaveReport r = tracker_.report();
+analysis::RunWaves RunConsumer::finish() {
+  const analysis::RunWaves r = trackers().report();
   for (auto& s : sinks_) s->finish(r);
   return r;
 }

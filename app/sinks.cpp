@@ -7,7 +7,7 @@ namespace silo::app {
 RenderOutput* add_render_sink(RunConsumer& consumer, const Scene& scene, OutputDir& out, bool no_render, Progress& progress) {
   if (no_render || !(scene.output.png || scene.output.movie)) return nullptr;
   try {
-    auto r = std::make_unique<RenderOutput>(scene, out, consumer.tracker().heights_m());
+    auto r = std::make_unique<RenderOutput>(scene, out, consumer.trackers().flow.heights_m());
     RenderOutput* raw = r.get();
     consumer.add_sink(std::move(r));
     return raw;

@@ -51,7 +51,7 @@ StoreOutput::StoreOutput(const Scene& scene, const std::string& path, std::vecto
   writer_ = std::make_unique<store::StoreWriter>(store::StoreWriter::resume(path));
 }
 
-void StoreOutput::consume(const Frame& f, const analysis::WaveTracker&) {
+void StoreOutput::consume(const Frame& f, const WaveTrackers&) {
   store::append_columns(*writer_, heights_, f.columns);
   if (!f.exits.empty()) store::append_exit_records(*writer_, f.exits);
   if (f.draw && f.snapshot && scene_.output.store_frames) writer_->write_frame(*f.snapshot);
@@ -63,9 +63,11 @@ void StoreOutput::consume(const Frame& f, const analysis::WaveTracker&) {
   }
 }
 
-void StoreOutput::finish(const analysis::WaveReport& report) {
-  const auto [fronts, summary] = store::wave_records(report);
-  writer_->write_waves(fronts, summary);
+void StoreOutput::finish(const analysis::RunWaves& report) {
+  const auto [fronts, summary] = store::wave_records(report.flow);
+  writer_->write_waves(fronts, summary, store::layout::kWaves);
+  const auto [static_fronts, static_summary] = store::wave_records(report.static_front);
+  writer_->write_waves(static_fronts, static_summary, store::layout::kWavesStatic);
   writer_->close();
 }
 

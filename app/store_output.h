@@ -21,8 +21,8 @@ class StoreOutput : public FrameSink {
   StoreOutput(const Scene& scene, OutputDir& out, std::vector<double> heights_m);
   // Continue `path` from its checkpoint (--resume).
   StoreOutput(const Scene& scene, const std::string& path, std::vector<double> heights_m);
-  void consume(const Frame& f, const analysis::WaveTracker& tracker) override;
-  void finish(const analysis::WaveReport& report) override;
+  void consume(const Frame& f, const WaveTrackers& trackers) override;
+  void finish(const analysis::RunWaves& report) override;
 
  private:
   const Scene& scene_;

@@ -62,7 +62,8 @@ void write_summary(OutputDir& out, const RunRecord& r) {
   j["inertial_number_outlet"] = number_or_null(r.packing_flow.outlet.inertial_number);
   j["derived"] = analysis::to_json(analysis::derived(s.sim));
   j["spacetime_sample_interval_s"] = r.sample_interval_s;
-  j["waves"] = analysis::to_json(r.waves);
+  j["waves"] = analysis::to_json(r.waves.flow);
+  j["waves_static"] = analysis::to_json(r.waves.static_front);
   j["frames_drawn"] = r.frames_drawn;
   if (r.render_draw_median_s > 0)
     j["render"] = {{"draw_median_s", r.render_draw_median_s},
@@ -94,8 +95,10 @@ void print_run_summary(const RunRecord& r, const std::string& dir, bool quiet) {
   std::printf("  discharged %lld particles; rate %s\n", static_cast<long long>(r.discharged),
               r.discharge.valid ? (std::to_string(r.discharge.rate_per_s) + " +- " + std::to_string(r.discharge.rate_err_per_s) + " /s").c_str()
                                 : ("unresolved (" + r.discharge.reason + ")").c_str());
-  std::printf("  waves: %d fronts; speed %s; frequency %s; wavelength %s\n", r.waves.n_fronts,
-              m(r.waves.speed_m_per_s, "m/s").c_str(), m(r.waves.frequency_hz, "Hz").c_str(), m(r.waves.wavelength_m, "m").c_str());
+  std::printf("  flow waves: speed %s; frequency %s; wavelength %s\n", m(r.waves.flow.speed_m_per_s, "m/s").c_str(),
+              m(r.waves.flow.frequency_hz, "Hz").c_str(), m(r.waves.flow.wavelength_m, "m").c_str());
+  std::printf("  static front: %d fronts; speed %s\n", r.waves.static_front.n_fronts,
+              m(r.waves.static_front.speed_m_per_s, "m/s").c_str());
   std::printf("  packing: bulk phi %.3f, coordination %.2f, max delta/R %.3f\n", r.packing_settled.bulk.phi,
               r.packing_settled.bulk.coordination, r.max_overlap_ratio);
 }

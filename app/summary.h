@@ -22,7 +22,7 @@ struct RunRecord {
   double max_overlap_ratio = 0, sample_interval_s = 0;
   analysis::RateFit discharge;
   analysis::PackingStats packing_settled, packing_flow;
-  analysis::WaveReport waves;
+  analysis::RunWaves waves;          // the flow waves (summary "waves") and the static front ("waves_static")
   std::vector<std::string> warnings, outputs;
   std::string error;                 // the SimError that stopped the run, if any
   bool interrupted = false;

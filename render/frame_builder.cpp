@@ -17,11 +17,43 @@ constexpr Rgb8 kDeadFront{110, 110, 110};    // fronts no longer tracked
 constexpr Rgb8 kMarker{255, 205, 0};         // front height across the silo
 constexpr Rgb8 kCursor{0, 110, 40};          // current time on the spacetime panel
 
-// "#id" (built by appending: GCC 12 warns falsely on "#" + std::string, PR 105651).
-std::string front_tag(int id) {
+// "#S3−": the report's prefix, the id and the polarity (built by appending: GCC 12 warns falsely on
+// "#" + std::string, PR 105651).
+std::string front_tag(const FrontMark& f) {
   std::string s = "#";
-  s += std::to_string(id);
+  s += f.tag_prefix;
+  s += std::to_string(f.id);
+  if (f.polarity != 0) s += f.polarity > 0 ? "+" : "\u2212";
   return s;
+}
+
+// Where a front is now: the end of its fitted line, at the frame time while it is live (the same
+// point on the silo panel and on the spacetime panel).
+double front_end_time(const FrontMark& f, double time_s) {
+  return f.live && !std::isnan(time_s) ? std::max(f.last_time_s, time_s) : f.last_time_s;
+}
+
+// Labels placed so far on one panel, so that no label is drawn over another: a label's box is
+// estimated from its length (glyphs ≈ 0.65 of the font size wide, plus the background's padding and
+// the line height) and skipped if it meets a placed one.
+struct LabelBoxes {
+  struct Box {
+    double x0, y0, x1, y1;
+  };
+  std::vector<Box> placed;
+  // True (and the box kept) if the box [x0, x1] × [y0, y1] is free.
+  bool take(double x0, double y0, double x1, double y1) {
+    for (const Box& b : placed)
+      if (x0 < b.x1 && b.x0 < x1 && y0 < b.y1 && b.y0 < y1) return false;
+    placed.push_back({x0, y0, x1, y1});
+    return true;
+  }
+};
+
+double text_width_px(const std::string& s, double font_px) {
+  std::size_t glyphs = 0;
+  for (unsigned char c : s) glyphs += (c & 0xC0) != 0x80;  // UTF-8 lead bytes
+  return 0.65 * font_px * static_cast<double>(glyphs) + 0.6 * font_px;
 }
 
 int thick(double fp) { return std::max(2, static_cast<int>(std::lround(fp / 10.0))); }
@@ -123,19 +155,24 @@ void annotate_silo(const FrameInput& in, const Layout& L, DrawList* d) {
     const PixelRect& r0 = v.strips.front().px;
     add_text(d, "height (m)", r0.x0 - 0.3 * fp, r0.y1 + 0.35 * fp, 0.85 * fp, HAlign::Center, VAlign::Bottom);
   }
-  // Fronts at their current height: ticks outside both walls, a thin line across, the id.
+  // Live fronts at their height now (the end of the fitted line, as on the spacetime panel): ticks
+  // outside both walls, a thin line across, the id where it does not cover another id.
+  LabelBoxes boxes;
   for (const FrontMark& f : in.fronts) {
-    if (!f.live || std::isnan(f.current_height_m)) continue;
-    const int k = v.strip_of(f.current_height_m);
+    if (!f.live) continue;
+    const double h = f.height_at(front_end_time(f, in.time_s));
+    const int k = v.strip_of(h);
     if (k < 0) continue;
     const PixelRect& r = v.strips[k].px;
-    const double y = r.y0 + (f.current_height_m - v.strips[k].y0_m) * s;
+    const double y = r.y0 + (h - v.strips[k].y0_m) * s;
     const double len = 0.7 * fp;
     add_line(d, r.x0 + 1, y, r.x1 - 1, y, kMarker, 1);
     add_line(d, r.x0 - len, y, r.x0, y, kMarker, tw + 1);
     add_line(d, r.x1, y, r.x1 + len, y, kMarker, tw + 1);
-    add_text(d, front_tag(f.id), r.x1 + len + 0.2 * fp, y, 0.85 * fp, HAlign::Left, VAlign::Center,
-             0, kInk, true);
+    const std::string tag = front_tag(f);
+    const double x = r.x1 + len + 0.2 * fp, lf = 0.85 * fp;
+    if (boxes.take(x, y - 0.8 * lf, x + text_width_px(tag, lf), y + 0.8 * lf))
+      add_text(d, tag, x, y, lf, HAlign::Left, VAlign::Center, 0, kInk, true);
   }
 }
 
@@ -154,20 +191,35 @@ void annotate_spacetime(const SpacetimeField& f, const std::vector<FrontMark>& f
     const double x = v.x_of(time_s);
     add_line(d, x, r.y0, x, r.y1, kCursor, tw);
   }
-  // Fronts: fitted lines, clipped to the panel.
-  for (const FrontMark& fr : fronts) {
+  // Fronts: fitted lines, clipped to the panel; live ones strong, finished ones grey (the whole-run
+  // image draws every front strongly). At most kMaxFinishedLines finished fronts, the longest.
+  constexpr std::size_t kMaxFinishedLines = 60;
+  std::vector<const FrontMark*> shown;
+  for (const FrontMark& fr : fronts) shown.push_back(&fr);
+  auto span = [](const FrontMark* m) { return std::abs(m->speed_m_per_s * (m->last_time_s - m->birth_time_s)); };
+  std::stable_sort(shown.begin(), shown.end(), [&](const FrontMark* a, const FrontMark* b) {
+    if (a->live != b->live) return a->live;
+    return span(a) > span(b);
+  });
+  std::size_t finished = 0;
+  LabelBoxes boxes;
+  for (const FrontMark* frp : shown) {
+    const FrontMark& fr = *frp;
+    if (!fr.live && !label_all && ++finished > kMaxFinishedLines) continue;
     double t0, h0, t1, h1;
     if (!front_segment(fr, time_s, v, &t0, &h0, &t1, &h1)) continue;
-    const bool strong = fr.live || label_all;  // the whole-run image draws every front strongly
+    const bool strong = fr.live || label_all;
     add_line(d, v.x_of(t0), v.y_of(h0), v.x_of(t1), v.y_of(h1), strong ? kInk : kDeadFront, strong ? tw : 1);
-    if (fr.live || (label_all && fronts.size() <= 24)) {  // ids of many dead fronts would only clutter
-      std::string s = front_tag(fr.id);
-      if (fr.live) s += "  " + format_value_error(fr.speed_m_per_s, fr.speed_err_m_per_s, "m/s");
-      const double x = v.x_of(t1), y = v.y_of(h1);
-      const bool right_room = x + 9 * fp < r.x1;
-      add_text(d, s, right_room ? x + 0.3 * fp : x - 0.3 * fp, std::min(y + 0.3 * fp, r.y1 - 1.0 * fp), 0.8 * fp,
-               right_room ? HAlign::Left : HAlign::Right, VAlign::Bottom, 0, kInk, fr.live, true);
-    }
+    if (!fr.live && !label_all) continue;  // finished fronts carry no label in a frame
+    std::string s = front_tag(fr);
+    if (fr.live) s += "  " + format_value_error(fr.speed_m_per_s, fr.speed_err_m_per_s, "m/s");
+    const double lf = 0.8 * fp, w = text_width_px(s, lf);
+    const double x = v.x_of(t1), y = std::min(v.y_of(h1) + 0.3 * fp, r.y1 - 1.0 * fp);
+    const bool right_room = x + w + 0.3 * fp < r.x1;
+    const double bx0 = right_room ? x + 0.3 * fp : x - 0.3 * fp - w;
+    if (!boxes.take(bx0 - 0.3 * lf, y - 0.3 * lf, bx0 + w, y + 1.5 * lf)) continue;  // never over another label
+    add_text(d, s, right_room ? x + 0.3 * fp : x - 0.3 * fp, y, lf, right_room ? HAlign::Left : HAlign::Right,
+             VAlign::Bottom, 0, kInk, fr.live, true);
   }
   add_frame(d, r, kInk, 1);
   const double tick = 0.35 * fp;
@@ -191,12 +243,14 @@ void annotate_spacetime(const SpacetimeField& f, const std::vector<FrontMark>& f
   add_text(d, "height (m)", r.x0 - 4.0 * fp, 0.5 * (r.y0 + r.y1), 0.9 * fp, HAlign::Center, VAlign::Center, 90);
 }
 
+// The running measurements: the flow waves (the paper's c and f) and the static front, with errors.
 std::string speed_line(const FrameLabels& l, const std::vector<FrontMark>& fronts) {
   int live = 0;
   for (const FrontMark& f : fronts) live += f.live ? 1 : 0;
-  return "wave speed " + format_value_error(l.speed_m_per_s, l.speed_err_m_per_s, "m/s") + "     frequency " +
-         format_value_error(l.frequency_hz, l.frequency_err_hz, "Hz") + "     fronts " + std::to_string(live) +
-         " live / " + std::to_string(fronts.size());
+  return "flow waves " + format_value_error(l.speed_m_per_s, l.speed_err_m_per_s, "m/s") + ", " +
+         format_value_error(l.frequency_hz, l.frequency_err_hz, "Hz") + "   static front " +
+         format_value_error(l.static_speed_m_per_s, l.static_speed_err_m_per_s, "m/s") + "   fronts " +
+         std::to_string(live) + " live / " + std::to_string(fronts.size());
 }
 
 std::string scene_line(const FrameLabels& l) {
@@ -208,12 +262,11 @@ std::string scene_line(const FrameLabels& l) {
 
 bool front_segment(const FrontMark& f, double time_s, const SpacetimeView& v, double* t0, double* h0,
                    double* t1, double* h1) {
-  const double t_end = f.live && !std::isnan(time_s) ? std::max(f.last_time_s, time_s) : f.last_time_s;
-  //   h(t) = birth_height + speed * (t - birth_time)
+  const double t_end = front_end_time(f, time_s);
   *t0 = f.birth_time_s;
   *h0 = f.birth_height_m;
   *t1 = t_end;
-  *h1 = f.birth_height_m + f.speed_m_per_s * (t_end - f.birth_time_s);
+  *h1 = f.height_at(t_end);
   if (!(t_end >= f.birth_time_s) || !std::isfinite(*h1)) return false;
   return clip_segment(t0, h0, t1, h1, v.t0_s, v.t1_s, v.h0_m, v.h1_m);
 }

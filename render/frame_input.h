@@ -26,7 +26,9 @@ struct WindowM {
 
 // One tracked wave front: the fitted line h(t) = birth_height_m + speed_m_per_s * (t - birth_time_s).
 struct FrontMark {
-  int id = 0;                              // stable front id (shown as "#id")
+  int id = 0;                              // stable front id (shown as "<tag_prefix><id>")
+  std::string tag_prefix;                  // which report the id belongs to ("F" flow waves, "S" static front)
+  int polarity = 0;                        // +1: vy anomaly above its running level, −1: below (shown as + / −)
   double birth_time_s = 0;                 // time of the first point of the fit
   double birth_height_m = 0;               // fitted height at birth_time_s
   double speed_m_per_s = 0;                // fitted speed (dh/dt), signed
@@ -34,6 +36,9 @@ struct FrontMark {
   double last_time_s = 0;                  // time of the last point the front was seen
   double current_height_m = kNaN;          // height now (NaN if the front is dead)
   bool live = false;                       // still being tracked
+
+  // The fitted line at time t: h(t) = birth_height_m + speed_m_per_s (t − birth_time_s).
+  double height_at(double t_s) const { return birth_height_m + speed_m_per_s * (t_s - birth_time_s); }
 };
 
 // Scene parameters and global wave measurements printed on the frame.
@@ -46,6 +51,8 @@ struct FrameLabels {
   double speed_err_m_per_s = kNaN;         // its error
   double frequency_hz = kNaN;              // front frequency (NaN = unresolved)
   double frequency_err_hz = kNaN;          // its error
+  double static_speed_m_per_s = kNaN;      // the static front's speed (NaN = unresolved or not measured)
+  double static_speed_err_m_per_s = kNaN;  // its error
   std::string title;                       // optional free text (scene name), shown top left
 };
 

@@ -1,6 +1,7 @@
 // Adapters from analysis/ results to render's input structs (header-only: uses plain fields only,
 // so including it needs no link to silo_analysis).
 #pragma once
+#include <string>
 #include <vector>
 
 #include "analysis/spacetime.h"
@@ -10,9 +11,11 @@
 namespace silo::render {
 
 // A confirmed front (finished or live) as drawn: live fronts are marked at their fitted height now.
-inline FrontMark to_front_mark(const analysis::Front& f) {
+inline FrontMark to_front_mark(const analysis::Front& f, const std::string& tag_prefix = "") {
   FrontMark m;
   m.id = f.id;
+  m.tag_prefix = tag_prefix;
+  m.polarity = f.polarity;
   m.birth_time_s = f.birth_time_s;
   m.birth_height_m = f.birth_height_m;
   m.speed_m_per_s = f.speed_m_per_s;
@@ -24,9 +27,11 @@ inline FrontMark to_front_mark(const analysis::Front& f) {
 }
 
 // A live front from the tracker's live list.
-inline FrontMark to_front_mark(const analysis::LiveFront& f) {
+inline FrontMark to_front_mark(const analysis::LiveFront& f, const std::string& tag_prefix = "") {
   FrontMark m;
   m.id = f.id;
+  m.tag_prefix = tag_prefix;
+  m.polarity = f.polarity;
   m.birth_time_s = f.birth_time_s;
   m.birth_height_m = f.birth_height_m;
   m.speed_m_per_s = f.speed_m_per_s;
@@ -38,18 +43,11 @@ inline FrontMark to_front_mark(const analysis::LiveFront& f) {
 }
 
 // Every front of a report.
-inline std::vector<FrontMark> to_front_marks(const analysis::WaveReport& r) {
+inline std::vector<FrontMark> to_front_marks(const analysis::WaveReport& r, const std::string& tag_prefix = "") {
   std::vector<FrontMark> out;
   out.reserve(r.fronts.size());
-  for (const analysis::Front& f : r.fronts) out.push_back(to_front_mark(f));
+  for (const analysis::Front& f : r.fronts) out.push_back(to_front_mark(f, tag_prefix));
   return out;
-}
-
-// Copies a spacetime field (times, heights, vy) into the panel's input; the colour range is kept.
-inline void set_spacetime(const analysis::SpacetimeField& f, SpacetimeField* out) {
-  out->times_s = f.time_s;
-  out->heights_m = f.height_m;
-  out->vy_m_per_s = f.vy_m_per_s;
 }
 
 // Wave speed and frequency (value ± error; NaN stays "unresolved") from a report into the labels.
@@ -58,6 +56,14 @@ inline void set_wave_labels(const analysis::WaveReport& r, FrameLabels* l) {
   l->speed_err_m_per_s = r.speed_m_per_s.resolved ? r.speed_m_per_s.error : kNaN;
   l->frequency_hz = r.frequency_hz.resolved ? r.frequency_hz.value : kNaN;
   l->frequency_err_hz = r.frequency_hz.resolved ? r.frequency_hz.error : kNaN;
+}
+
+// The flow waves into the speed and frequency labels, the static front's speed into its own.
+inline void set_wave_labels(const analysis::RunWaves& w, FrameLabels* l) {
+  set_wave_labels(w.flow, l);
+  const analysis::Measured& s = w.static_front.speed_m_per_s;
+  l->static_speed_m_per_s = s.resolved ? s.value : kNaN;
+  l->static_speed_err_m_per_s = s.resolved ? s.error : kNaN;
 }
 
 }  // namespace silo::render

@@ -82,6 +82,7 @@ inline std::pair<std::vector<WaveFrontRecord>, WaveSummaryRecord> wave_records(c
   measured("spectral_frequency_hz", report.spectral_frequency_hz);
   measured("spacing_wavelength_m", report.spacing_wavelength_m);
   s.extra.push_back({"estimators_agree", std::int64_t{report.estimators_agree ? 1 : 0}});
+  s.extra.push_back({"kind", report.kind});
   s.extra.push_back({"n_fronts", std::int64_t{report.n_fronts}});
   s.extra.push_back({"dominant_polarity", std::int64_t{report.dominant_polarity}});
   s.extra.push_back({"n_columns", report.n_columns});

@@ -15,6 +15,7 @@ inline constexpr const char* kDischargeCount = "/discharge/count"; ///< [exit] i
 inline constexpr const char* kDischargeTag = "/discharge/tag";     ///< [exit] int32
 inline constexpr const char* kFrames = "/frames";                  ///< groups /frames/000000, ...
 inline constexpr const char* kWaves = "/waves";                    ///< attributes: global wave numbers
+inline constexpr const char* kWavesStatic = "/waves_static";      ///< the same for the opening front and static traces
 inline constexpr const char* kWaveFronts = "/waves/fronts";        ///< group of parallel 1D datasets
 inline constexpr const char* kCheckpoint = "/checkpoint";          ///< replaced on every checkpoint
 inline constexpr int kFrameNameDigits = 6;                         ///< /frames/000042

@@ -312,12 +312,12 @@ sim::Checkpoint StoreReader::read_checkpoint() const {
   return c;
 }
 
-std::optional<WavesRecord> StoreReader::read_waves() const {
+std::optional<WavesRecord> StoreReader::read_waves(const std::string& group) const {
   h5::silence_errors();
   const Impl& m = *impl_;
-  if (!h5::exists(m.file.get(), layout::kWaves)) return std::nullopt;
+  if (!h5::exists(m.file.get(), group.c_str())) return std::nullopt;
   WavesRecord out;
-  Handle g = m.open_group(layout::kWaves, "a group of wave results");
+  Handle g = m.open_group(group.c_str(), "a group of wave results");
   WaveSummaryRecord& s = out.summary;
   for (Attribute& a : h5::read_attributes(g.get())) {
     const std::optional<AttributeValue> v = a.value;
@@ -329,7 +329,7 @@ std::optional<WavesRecord> StoreReader::read_waves() const {
     else if (a.key == "wavelength_err_m") s.wavelength_err_m = number_or(v, s.wavelength_err_m);
     else if (a.key != "front_count") s.extra.push_back(std::move(a));
   }
-  const std::string f = layout::kWaveFronts;
+  const std::string f = group + "/fronts";
   if (!h5::exists(m.file.get(), f + "/id")) return out;
   const std::vector<std::int64_t> id = m.vec<std::int64_t>(f + "/id");
   const long long n = static_cast<long long>(id.size());

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/store/attribute.h"
+#include "app/store/layout.h"
 #include "app/store/records.h"
 #include "sim/checkpoint.h"
 #include "sim/snapshot.h"
@@ -59,7 +60,7 @@ class StoreReader {
   std::vector<Attribute> read_checkpoint_attributes() const;
 
   /// /waves (fronts and summary), or nullopt if the file has none.
-  std::optional<WavesRecord> read_waves() const;
+  std::optional<WavesRecord> read_waves(const std::string& group = layout::kWaves) const;
 
  private:
   struct Impl;

@@ -116,6 +116,7 @@ struct StagedCheckpoint {
 };
 
 struct StagedWaves {
+  std::string group;  // /waves (the flow waves) or /waves_static (the opening front and static traces)
   std::vector<WaveFrontRecord> fronts;
   WaveSummaryRecord summary;
 };
@@ -145,7 +146,7 @@ struct StoreWriter::Impl {
   // Frames, waves, checkpoint.
   std::vector<sim::Snapshot> staged_frames;
   std::int64_t frames_total = 0, frames_flushed = 0;
-  std::optional<StagedWaves> staged_waves;
+  std::vector<StagedWaves> staged_waves;  // one per wave group
   std::optional<StagedCheckpoint> staged_checkpoint;
 
   void require_open() const {
@@ -230,13 +231,18 @@ struct StoreWriter::Impl {
   }
 
   void flush_waves() {
-    if (!staged_waves) return;
+    for (const StagedWaves& w : staged_waves) flush_wave_group(w);
+    staged_waves.clear();
+  }
+
+  void flush_wave_group(const StagedWaves& staged) {
     const hid_t f = file.get();
-    Handle waves = h5::ensure_group(f, layout::kWaves);
-    delete_if_exists(f, layout::kWaveFronts);
-    Handle g = check(H5Gcreate2(f, layout::kWaveFronts, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-                     std::string("cannot create group ") + layout::kWaveFronts);
-    const std::vector<WaveFrontRecord>& fr = staged_waves->fronts;
+    Handle waves = h5::ensure_group(f, staged.group.c_str());
+    const std::string fronts_path = staged.group + "/fronts";
+    delete_if_exists(f, fronts_path);
+    Handle g = check(H5Gcreate2(f, fronts_path.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                     "cannot create group " + fronts_path);
+    const std::vector<WaveFrontRecord>& fr = staged.fronts;
     auto column = [&](const char* n, auto member) {
       using V = std::remove_cvref_t<decltype(fr[0].*member)>;
       std::vector<V> values;
@@ -254,7 +260,7 @@ struct StoreWriter::Impl {
     column("amplitude_m_per_s", &WaveFrontRecord::amplitude_m_per_s);
     column("polarity", &WaveFrontRecord::polarity);
     column("n_points", &WaveFrontRecord::n_points);
-    const WaveSummaryRecord& s = staged_waves->summary;
+    const WaveSummaryRecord& s = staged.summary;
     // Replace every attribute of /waves, so stale extras from an earlier call do not linger.
     for (const Attribute& old : h5::read_attributes(waves.get())) H5Adelete(waves.get(), old.key.c_str());
     h5::write_attribute(waves.get(), {"front_count", static_cast<std::int64_t>(fr.size())});
@@ -265,7 +271,6 @@ struct StoreWriter::Impl {
     h5::write_attribute(waves.get(), {"wavelength_m", s.wavelength_m});
     h5::write_attribute(waves.get(), {"wavelength_err_m", s.wavelength_err_m});
     for (const Attribute& a : s.extra) h5::write_attribute(waves.get(), a);
-    staged_waves.reset();
   }
 
   void flush_checkpoint() {
@@ -504,10 +509,12 @@ void StoreWriter::write_checkpoint(const sim::Checkpoint& checkpoint) {
   m.maybe_flush(staged_bytes());
 }
 
-void StoreWriter::write_waves(std::span<const WaveFrontRecord> fronts, const WaveSummaryRecord& summary) {
+void StoreWriter::write_waves(std::span<const WaveFrontRecord> fronts, const WaveSummaryRecord& summary,
+                              const std::string& group) {
   Impl& m = *impl_;
   m.require_open();
-  m.staged_waves = StagedWaves{{fronts.begin(), fronts.end()}, summary};
+  std::erase_if(m.staged_waves, [&](const StagedWaves& w) { return w.group == group; });
+  m.staged_waves.push_back(StagedWaves{group, {fronts.begin(), fronts.end()}, summary});
 }
 
 void StoreWriter::flush() { impl_->flush(); }

@@ -23,9 +23,11 @@
 #include <filesystem>
 #include <memory>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "app/store/attribute.h"
+#include "app/store/layout.h"
 #include "app/store/records.h"
 #include "sim/checkpoint.h"
 #include "sim/snapshot.h"
@@ -80,8 +82,10 @@ class StoreWriter {
   /// columns, exits and frames had been appended when this was called (for a consistent resume).
   void write_checkpoint(const sim::Checkpoint& checkpoint);
 
-  /// Stage the wave results; at flush they replace /waves (fronts and summary attributes).
-  void write_waves(std::span<const WaveFrontRecord> fronts, const WaveSummaryRecord& summary);
+  /// Stage the wave results; at flush they replace `group` (/waves: the flow waves; /waves_static: the
+  /// opening front and the static-packing traces) with its fronts and summary attributes.
+  void write_waves(std::span<const WaveFrontRecord> fronts, const WaveSummaryRecord& summary,
+                   const std::string& group = layout::kWaves);
 
   /// Write everything staged, then H5Fflush: after it returns, a killed process leaves all of it readable.
   void flush();

@@ -3,6 +3,7 @@ add_executable(silo_analysis_tests
   test_spacetime_sampler.cpp
   test_wave_tracker.cpp
   test_flow_mask.cpp
+  test_run_wave_config.cpp
   test_fits.cpp
   test_packing.cpp
 )

@@ -54,6 +54,7 @@ TEST(CliFiles, AnalyzeReproducesTheRunFromTheStoredFile) {
   const auto j = nlohmann::json::parse(a.output.substr(a.output.find('{')));
   const auto s = read_json(out + "/summary.json");
   EXPECT_EQ(j["waves"], s["waves"]);
+  EXPECT_EQ(j["waves_static"], s["waves_static"]);
   EXPECT_EQ(j["particles_discharged"], s["particles_discharged"]);
   EXPECT_EQ(j["discharge"], s["discharge"]);
 }

@@ -51,6 +51,7 @@ TEST(WavesEndToEnd, FrontsRiseBelowC0AndTheEstimatorsAgree) {
   ASSERT_EQ(an.code, 0) << an.output;
   const nlohmann::json ja = nlohmann::json::parse(an.output.substr(an.output.find('{')));
   EXPECT_EQ(ja["waves"], w);
+  EXPECT_EQ(ja["waves_static"], j["waves_static"]);
 }
 
 }  // namespace

@@ -1,0 +1,58 @@
+#include "analysis/run_wave_config.h"
+
+namespace silo::analysis {
+
+namespace {
+// What every real-run configuration shares: the speed and causality limits, the noise floor, the
+// detrended field (vy minus the centred running median of ±16 samples, bins flowing faster than
+// 5 % of v_G telling the two regions apart) and the fronts found in that same field.
+TrackerConfig common(const WaveScales& s) {
+  TrackerConfig t;
+  t.expected_speed_m_per_s = s.c0_m_per_s;
+  t.max_front_speed_m_per_s = 1.2 * s.c0_m_per_s;
+  t.causal_speed_m_per_s = 1.2 * s.c0_m_per_s;
+  t.causal_origin_height_m = s.outlet_width_m;
+  t.causal_origin_time_s = s.opening_time_s;
+  t.min_amplitude_m_per_s = 1e-4 * s.grain_speed_m_per_s;
+  t.detrend_half_window_samples = 16;
+  t.flow_mask_speed_m_per_s = 0.05 * s.grain_speed_m_per_s;
+  t.remove_block_mean = true;
+  t.track_global_field = true;
+  return t;
+}
+}  // namespace
+
+WaveScales wave_scales(const Derived& d, double outlet_width_m) {
+  WaveScales s;
+  s.c0_m_per_s = d.c0_m_per_s;
+  s.grain_speed_m_per_s = d.grain_speed_m_per_s;
+  s.outlet_width_m = outlet_width_m;
+  return s;
+}
+
+TrackerConfig static_front_config(const WaveScales& s) {
+  TrackerConfig t = common(s);
+  t.region = FieldRegion::Static;
+  t.min_front_speed_m_per_s = 0.1 * s.c0_m_per_s;  // slower: the flowing zone's rising edge, not a front
+  t.flow_mask_margin_bins = 4;
+  t.flow_mask_hold_samples = 32;
+  t.min_span_bins = 8;  // a front followed over fewer than 8 bins is a fragment (e.g. a fast front leaving the column's top)
+  return t;
+}
+
+TrackerConfig flow_wave_config(const WaveScales& s) {
+  TrackerConfig t = common(s);
+  t.region = FieldRegion::Flowing;
+  t.min_front_speed_m_per_s = 0.1 * s.c0_m_per_s;
+  t.flow_mask_margin_bins = 2;                      // eroded: the zone's edge stays out
+  t.speed_needs_fronts = false;
+  // A trace in the speckle is a front only when it is long and clean: 12 detections over 15 bins with
+  // a speed of 5 standard errors (with the defaults, 6 over 4 at 3, the default scene's flowing zone gave
+  // 139 fronts at 30–240 m/s around a global 84 m/s; with these, about 50, most within ±30 % of it).
+  t.min_points = 12;
+  t.min_span_bins = 15;
+  t.min_speed_significance = 5;
+  return t;
+}
+
+}  // namespace silo::analysis
