@@ -2,6 +2,8 @@
 // or without spatial re-sorting (a particle's identity is its tag, not its index).
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "sim/checkpoint_io.h"
 #include "sim_test_helpers.h"
 
@@ -26,6 +28,14 @@ std::uint64_t run_small_silo(int threads, int sort_every) {
 
 TEST(Determinism, SameHashWithOneAndTwoThreads) {
   EXPECT_EQ(run_small_silo(1, 20), run_small_silo(2, 20));
+}
+
+// The golden value (as Box2D's determinism test pins one): the recorded end state of this run. A
+// change that must move it (a new contact law, another summation order) updates it and says why.
+TEST(Determinism, SmallSiloEndsInTheGoldenState) {
+  const std::uint64_t h = run_small_silo(1, 20);
+  std::printf("small silo: %016llx\n", static_cast<unsigned long long>(h));
+  EXPECT_EQ(h, 0x89e215b598f6585aull);
 }
 
 TEST(Determinism, ReSortingLeavesTheResultUnchanged) {

@@ -1,0 +1,63 @@
+// Golden state hashes (as Box2D's determinism test pins one): a scene, settled and run for a fixed
+// number of flow steps, must end in exactly the recorded state. A change that moves a bit of any
+// scene fails here; one that must (a new contact law, another summation order) updates the values
+// and says why in its commit. The hashes are thread-count and memory-order independent
+// (tests/sim/determinism_test.cpp), so one value holds on any machine with IEEE doubles and the
+// same compiler flags.
+//
+// To keep each test to a few seconds on CI's two cores the scenes are reduced by overrides: fewer
+// particles and a short settle cap (the settled state is then whatever the cap leaves, still
+// deterministic), and a few hundred flow steps. The settled hash is pinned too, so a failure says
+// whether the settling or the flow moved.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "app/scene_file.h"
+#include "sim/engine.h"
+#include "sim/protocol.h"
+
+namespace silo::app {
+namespace {
+
+struct Hashes {
+  std::uint64_t settled, flowed;
+};
+
+Hashes run_scene(const std::string& file, const std::vector<std::string>& overrides, int flow_steps) {
+  const Scene scene = load_scene(std::string(SILO_SOURCE_DIR) + "/" + file, overrides);
+  sim::Engine e(scene.sim);
+  sim::settle(e);
+  Hashes h{e.state_hash(), 0};
+  sim::open_and_reset(e);
+  e.step(flow_steps);
+  h.flowed = e.state_hash();
+  std::printf("%s: settled %016llx, after %d flow steps %016llx\n", file.c_str(), static_cast<unsigned long long>(h.settled),
+              flow_steps, static_cast<unsigned long long>(h.flowed));
+  return h;
+}
+
+// The built-in default scene (contact time-step rule, mixed precision), 600 of its 4000 spheres.
+TEST(GoldenHash, DefaultScene) {
+  const Hashes h = run_scene("assets/scenes/default.toml", {"particles.count=600", "protocol.settle_max_time_s=0.3"}, 400);
+  EXPECT_EQ(h.settled, 0x2800be29dc8bc63full);
+  EXPECT_EQ(h.flowed, 0x74578653a006a228ull);
+}
+
+// The hard cases of PHYSICS.md at 20 g, 300 of their 1500 spheres.
+TEST(GoldenHash, HardSoftTwentyG) {
+  const Hashes h = run_scene("assets/scenes/hard_soft_20g.toml", {"particles.count=300", "protocol.settle_max_time_s=0.3"}, 400);
+  EXPECT_EQ(h.settled, 0xa023cabf84c2daa4ull);
+  EXPECT_EQ(h.flowed, 0x32f58931415c6d8bull);
+}
+
+TEST(GoldenHash, HardStiffTwentyG) {
+  const Hashes h = run_scene("assets/scenes/hard_stiff_20g.toml", {"particles.count=300", "protocol.settle_max_time_s=0.3"}, 400);
+  EXPECT_EQ(h.settled, 0xb2db6792ada0fda6ull);
+  EXPECT_EQ(h.flowed, 0x848f3e312eb427fdull);
+}
+
+}  // namespace
+}  // namespace silo::app
