@@ -65,8 +65,8 @@ int bench_command(const GlobalOptions& g, const BenchOptions& o) {
       {"particle_steps_per_s", rate},
       {"steps_per_s", o.steps / step_wall},
       {"phases_s",
-       {{"neighbours", t.neighbours_s}, {"contacts", t.contacts_s}, {"walls", t.walls_s}, {"integration", t.integration_s},
-        {"checks", t.checks_s}}},
+       {{"neighbours", t.neighbours_s}, {"contacts", t.pair_kernel_s}, {"walls", t.particle_pass_s},
+        {"integration", t.separate_kick_drift_s}, {"checks", t.checks_s}}},  // keys kept from before the renaming (docs/bench.md)
       {"neighbour_builds", e.neighbours().builds},
       {"pairs", e.neighbours().pair_count()},
       {"sampling",
@@ -89,9 +89,9 @@ int bench_command(const GlobalOptions& g, const BenchOptions& o) {
   const double tot = t.total();
   auto row = [&](const char* name, double s) { std::printf("  %-13s %8.3f s  %5.1f%%\n", name, s, 100 * s / tot); };
   row("neighbours", t.neighbours_s);
-  row("pairs", t.contacts_s);           // the pair kernel (JSON key "contacts")
-  row("sums+walls", t.walls_s);        // per-particle pass: pair sums, walls, drag (JSON key "walls")
-  row("integration", t.integration_s);
+  row("pair kernel", t.pair_kernel_s);         // JSON key "contacts"
+  row("particle pass", t.particle_pass_s);     // pair sums, walls, drag, fused kick and drift (JSON key "walls")
+  row("kick+drift", t.separate_kick_drift_s);  // the unfused rest (JSON key "integration")
   row("checks", t.checks_s);
   std::printf("  memory        %.0f MB peak (%.0f bytes per particle)\n", peak_rss_bytes() / 1e6,
               peak_rss_bytes() / static_cast<double>(std::max<std::size_t>(1, e.particle_count())));

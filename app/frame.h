@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "analysis/spacetime.h"
-#include "sim/engine.h"
 #include "sim/checkpoint.h"
+#include "sim/exit_record.h"
 #include "sim/snapshot.h"
 
 namespace silo::app {

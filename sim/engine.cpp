@@ -176,26 +176,26 @@ void Engine::step(int n) {
     auto t0 = Clock::now();
     if (!first_half_done) crossed = first_half(&max_disp2, s > 0);
     auto t1 = Clock::now();
-    times_.integration_s += std::chrono::duration<double>(t1 - t0).count();
+    times_.separate_kick_drift_s += std::chrono::duration<double>(t1 - t0).count();
     const double half_skin = 0.5 * cfg_.skin_m;
     if (crossed || max_disp2 > half_skin * half_skin) rebuild();
     auto t2 = Clock::now();
     times_.neighbours_s += std::chrono::duration<double>(t2 - t1).count();
     pair_forces();
     auto t3 = Clock::now();
-    times_.contacts_s += std::chrono::duration<double>(t3 - t2).count();
+    times_.pair_kernel_s += std::chrono::duration<double>(t3 - t2).count();
     first_half_done = s < n - 1 && (step_ + 1) % kCheckInterval != 0;
     if (first_half_done)
       crossed = particle_forces_then_first_half(&max_disp2);
     else
       particle_forces();
     auto t4 = Clock::now();
-    times_.walls_s += std::chrono::duration<double>(t4 - t3).count();
+    times_.particle_pass_s += std::chrono::duration<double>(t4 - t3).count();
     if (s == n - 1) second_half();
     ++step_;
     time_ += cfg_.dt_s;
     auto t5 = Clock::now();
-    times_.integration_s += std::chrono::duration<double>(t5 - t4).count();
+    times_.separate_kick_drift_s += std::chrono::duration<double>(t5 - t4).count();
     if (step_ % kCheckInterval == 0) {
       check_state();
       times_.checks_s += seconds_since(t5);

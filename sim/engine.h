@@ -18,6 +18,7 @@
 #include "sim/checkpoint.h"
 #include "sim/config.h"
 #include "sim/contact_model.h"
+#include "sim/exit_record.h"
 #include "sim/kinematics.h"
 #include "sim/neighbor_list.h"
 #include "sim/particles.h"
@@ -32,15 +33,16 @@ class SimError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Wall-clock seconds spent in each named phase since the last reset.
+// Wall-clock seconds spent in each part of the step since the last reset (docs/engine.md).
 struct PhaseTimes {
-  double neighbours_s = 0, contacts_s = 0, walls_s = 0, integration_s = 0, checks_s = 0;
-  double total() const { return neighbours_s + contacts_s + walls_s + integration_s + checks_s; }
-};
-
-struct ExitRecord {
-  std::int32_t tag;
-  double time_s;
+  double neighbours_s = 0;        // the skin check and the neighbour-list rebuilds
+  double pair_kernel_s = 0;       // pair_forces: every listed pair into its own result slot
+  double particle_pass_s = 0;     // the per-particle pass: pair sums, walls, gravity, drag and, within a
+                                  // step() call, the next step's fused half kick and drift
+  double separate_kick_drift_s = 0;  // the kicks and drifts not fused into that pass: a call's first
+                                  // step, the steps before a check, the last half kick
+  double checks_s = 0;            // the state checks every kCheckInterval steps
+  double total() const { return neighbours_s + pair_kernel_s + particle_pass_s + separate_kick_drift_s + checks_s; }
 };
 
 class Engine {
