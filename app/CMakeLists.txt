@@ -14,12 +14,12 @@ configure_file(default_scene.inc.in ${CMAKE_CURRENT_BINARY_DIR}/default_scene.in
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/scenes/default.toml)
 
 add_library(silo_app STATIC
-  accuracy_drain.cpp
-  accuracy_metrics.cpp
-  accuracy_plot.cpp
-  accuracy_report.cpp
-  accuracy_rungs.cpp
-  cmd_accuracy.cpp
+  accuracy/accuracy_drain.cpp
+  accuracy/accuracy_metrics.cpp
+  accuracy/accuracy_plot.cpp
+  accuracy/accuracy_report.cpp
+  accuracy/accuracy_rungs.cpp
+  accuracy/cmd_accuracy.cpp
   cmd_bench.cpp
   cmd_run.cpp
   cmd_analyze.cpp

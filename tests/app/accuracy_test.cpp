@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "app/accuracy_metrics.h"
-#include "app/accuracy_report.h"
-#include "app/accuracy_rungs.h"
+#include "app/accuracy/accuracy_metrics.h"
+#include "app/accuracy/accuracy_report.h"
+#include "app/accuracy/accuracy_rungs.h"
 #include "render/scatter_plot.h"
 
 namespace {

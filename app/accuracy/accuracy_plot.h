@@ -3,7 +3,7 @@
 #pragma once
 #include <string>
 
-#include "app/accuracy_report.h"
+#include "app/accuracy/accuracy_report.h"
 #include "render/scatter_plot.h"
 
 namespace silo::app {

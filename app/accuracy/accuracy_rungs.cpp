@@ -1,4 +1,4 @@
-#include "app/accuracy_rungs.h"
+#include "app/accuracy/accuracy_rungs.h"
 
 #include <cstdlib>
 #include <map>

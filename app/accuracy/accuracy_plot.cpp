@@ -1,4 +1,4 @@
-#include "app/accuracy_plot.h"
+#include "app/accuracy/accuracy_plot.h"
 
 #include <cmath>
 #include <cstdio>

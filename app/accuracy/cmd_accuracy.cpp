@@ -16,10 +16,10 @@
 #include <fstream>
 #include <iostream>
 
-#include "app/accuracy_drain.h"
-#include "app/accuracy_plot.h"
-#include "app/accuracy_report.h"
-#include "app/accuracy_rungs.h"
+#include "app/accuracy/accuracy_drain.h"
+#include "app/accuracy/accuracy_plot.h"
+#include "app/accuracy/accuracy_report.h"
+#include "app/accuracy/accuracy_rungs.h"
 #include "app/commands.h"
 #include "app/output_dir.h"
 #include "app/packing_cache.h"

@@ -1,4 +1,4 @@
-#include "app/accuracy_metrics.h"
+#include "app/accuracy/accuracy_metrics.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "app/accuracy_report.h"
+#include "app/accuracy/accuracy_report.h"
 
 #include <algorithm>
 #include <cmath>

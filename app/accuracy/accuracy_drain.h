@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "analysis/spacetime.h"
-#include "app/accuracy_metrics.h"
+#include "app/accuracy/accuracy_metrics.h"
 #include "app/progress.h"
 #include "app/scene.h"
 #include "sim/checkpoint.h"

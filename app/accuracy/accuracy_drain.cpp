@@ -1,4 +1,4 @@
-#include "app/accuracy_drain.h"
+#include "app/accuracy/accuracy_drain.h"
 
 #include <chrono>
 #include <cmath>

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "app/accuracy_drain.h"
-#include "app/accuracy_metrics.h"
-#include "app/accuracy_rungs.h"
+#include "app/accuracy/accuracy_drain.h"
+#include "app/accuracy/accuracy_metrics.h"
+#include "app/accuracy/accuracy_rungs.h"
 
 namespace silo::app {
 
