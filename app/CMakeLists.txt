@@ -30,6 +30,9 @@ add_library(silo_app STATIC
   packing_cache.cpp
   progress.cpp
   render_output.cpp
+  run/consumer_thread.cpp
+  run/drain_schedule.cpp
+  run/in_situ_run.cpp
   spacetime_history.cpp
   store_output.cpp
   run_consumer.cpp

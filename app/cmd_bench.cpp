@@ -3,14 +3,13 @@
 #include <nlohmann/json.hpp>
 #include <sys/resource.h>
 
-#include <chrono>
 #include <cstdio>
 #include <iostream>
 
-#include "analysis/spacetime.h"
 #include "app/commands.h"
 #include "app/lammps_export.h"
 #include "app/packing_cache.h"
+#include "app/run/in_situ_run.h"
 #include "app/sampling.h"
 #include "app/scene_file.h"
 
@@ -34,25 +33,20 @@ int bench_command(const GlobalOptions& g, const BenchOptions& o) {
 
   e.step(o.warmup);
   e.phase_times() = {};
-  using Clock = std::chrono::steady_clock;
-  // The flow phase, timed; particle-steps counted step by step as particles leave.
-  const int sample_every = sample_every_steps(scene);
-  analysis::SpacetimeSampler sampler(scene.sim.height_m, scene.output.bin_height_m, scene.sim.width_m, scene.sim.depth_m);
-  double particle_steps = 0, sampling_s = 0;
-  const auto t0 = Clock::now();
-  int done = 0;
-  while (done < o.steps) {
-    const int chunk = std::min(sample_every, o.steps - done);
-    particle_steps += static_cast<double>(e.particle_count()) * chunk;
-    e.step(chunk);
-    done += chunk;
-    const auto s0 = Clock::now();
-    const sim::Particles& p = e.particles();
-    sampler.sample(e.time_s(), p.y, p.vy, p.radius);
-    sampling_s += std::chrono::duration<double>(Clock::now() - s0).count();
-  }
-  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
-  const double step_wall = wall - sampling_s;
+  // The flow phase: an InSituRun that only samples (no frames), in chunks of the sample interval
+  // from here; its stepping and its sampling are timed apart, and particle-steps are counted chunk by
+  // chunk as particles leave.
+  RunSchedule schedule;
+  schedule.sample_every = sample_every_steps(scene);
+  schedule.sample_origin = e.step_count();
+  schedule.sample_at_end = true;
+  schedule.end_step = e.step_count() + o.steps;
+  InSituRun run(scene, std::move(prep.engine), std::move(schedule));
+  run.advance(RunSchedule::kNoEnd);
+  if (!run.error().empty()) throw sim::SimError(run.error());
+  const int sample_every = run.schedule().sample_every;
+  const double particle_steps = run.particle_steps(), sampling_s = run.sampling_wall_s();
+  const double step_wall = run.stepping_wall_s();
   const auto& t = e.phase_times();
   const double rate = particle_steps / step_wall;
   nlohmann::json j = {

@@ -1,9 +1,10 @@
 // silo gui: the scene live in a window (GLFW + Dear ImGui), with the same pseudoimage and
 // spacetime panel that render/ draws headless.
 //
-// Threads: the simulation thread steps the engine, samples the spacetime and feeds the tracker
-// (so no column is ever lost), and offers a Frame to a Latest channel: the newest frame wins and
-// the simulation never waits for drawing. The render thread draws frames offscreen (OSMesa) into
+// Threads: the simulation thread advances an open-ended InSituRun (app/run/) frame by frame, which
+// steps the engine and samples the spacetime; its frames feed the tracker and the panel's history
+// (so no column is ever lost). Between frames it applies the window's commands and offers a
+// LiveFrame to a Latest channel: the newest frame wins and the simulation never waits for drawing. The render thread draws frames offscreen (OSMesa) into
 // an image that the window thread shows. GUI callbacks only queue commands for the simulation thread.
 #include <algorithm>
 #include <atomic>
@@ -12,13 +13,14 @@
 #include <functional>
 #include <mutex>
 #include <sstream>
+#include <string>
 #include <thread>
 
-#include "analysis/derived.h"
-#include "analysis/spacetime.h"
 #include "analysis/wave_tracker.h"
 #include "app/commands.h"
 #include "app/packing_cache.h"
+#include "app/render_output.h"
+#include "app/run/in_situ_run.h"
 #include "app/sampling.h"
 #include "app/scene_file.h"
 #include "app/spacetime_history.h"
@@ -28,21 +30,71 @@
 #include "render/frame_renderer.h"
 #include "render/from_analysis.h"
 #include "render/png_io.h"
+#include "sim/engine.h"
 
 namespace silo::app {
 namespace {
 
-// Commands from the window, applied by the simulation thread between chunks.
+// Commands from the window, applied by the simulation thread between frames.
 struct Commands {
   std::mutex m;
   bool running = false, step_once = false, open_outlet = false, quit = false;
   double gravity_g = NAN, modulus_pa = NAN;
+
+  struct Taken {
+    bool quit, running, step_once;
+  };
+  // Applies the queued live changes to the engine (open the outlet, set gravity or modulus) and
+  // takes what the simulation thread does next.
+  Taken apply(sim::Engine& e, std::string* message) {
+    std::lock_guard lock(m);
+    if (quit) return {true, false, false};
+    if (open_outlet && !e.outlet_open()) {
+      e.open_outlet();
+      *message = "outlet opened at t = " + std::to_string(e.time_s()) + " s";
+    }
+    open_outlet = false;
+    if (std::isfinite(gravity_g)) e.set_gravity_g(gravity_g);
+    if (std::isfinite(modulus_pa)) e.set_youngs_modulus(modulus_pa);
+    gravity_g = modulus_pa = NAN;
+    const Taken t{false, running, step_once};
+    step_once = false;
+    return t;
+  }
 };
 
 struct LiveFrame {
   render::FrameInput input;
   gui::GuiReadout readout;
 };
+
+// The frame the window shows: the particles (in a zoom window of 1/zoom of the filled height,
+// centred at zoom_centre of it, when zoom > 1), the live spacetime panel, and the labels with the
+// live gravity and modulus.
+render::FrameInput live_frame_input(const sim::Engine& e, const Scene& scene, const SpacetimeHistory& history, double range,
+                                    double zoom, double zoom_centre) {
+  render::FrameInput in = render::make_frame_input(e.snapshot(), scene.sim);
+  in.time_s = e.time_s();
+  in.vy_min_m_per_s = -range;
+  in.vy_max_m_per_s = range;
+  if (zoom > 1.0) {
+    double top = 0;
+    for (double y : in.y_m) top = std::max(top, y);
+    const double h = (top + scene.sim.radius_m()) / zoom;
+    const double yc = zoom_centre * (top + scene.sim.radius_m());
+    const double y0 = std::max(0.0, yc - 0.5 * h);
+    in.zoom = render::WindowM{0.0, y0, scene.sim.width_m, y0 + h};
+  }
+  in.spacetime.times_s = history.times_s();
+  in.spacetime.heights_m = history.heights_m();
+  in.spacetime.vy_m_per_s = history.vy_m_per_s();
+  in.spacetime.vmin_m_per_s = -range;
+  in.spacetime.vmax_m_per_s = range;
+  Scene live = scene;
+  live.sim = e.config();
+  in.labels = scene_labels(live);
+  return in;
+}
 
 // --script "click:Open outlet;until:1.0;export:frame.png;quit": scripted interaction for tests and
 // demos. click:W presses a widget (Play, Pause, Step, Open outlet, Export PNG, ...); until:T waits
@@ -94,14 +146,19 @@ int gui_command(const GlobalOptions& g, const std::string& scene_path, const std
   Scene scene = load_scene(scene_path, sets);
   Progress progress(g.quiet);
   Prepared prep = prepare_settled(scene.sim, progress, !g.no_cache, /*open=*/false);
-  sim::Engine& e = *prep.engine;
-  e.reset_clock();
+  prep.engine->reset_clock();
+  // Open-ended: a sample every chunk from the start, each one's column in a data frame.
+  RunSchedule schedule;
+  schedule.sample_every = sample_every_steps(scene);
+  schedule.data_every = schedule.sample_every;
+  InSituRun run(scene, std::move(prep.engine), std::move(schedule));
+  sim::Engine& e = run.engine();
 
   Commands cmd;
   std::atomic<bool> done{false};
   const int w = 960, h = 720;
   // Set by the window thread, read by the simulation thread.
-  std::atomic<double> vy_range{scene.render.vy_range_m_per_s > 0 ? scene.render.vy_range_m_per_s : render::default_vy_range_m_per_s(scene.sim)};
+  std::atomic<double> vy_range{vy_range_m_per_s(scene)};
   std::atomic<double> zoom{1.0}, zoom_centre{0.5};
   std::mutex image_mutex;
   render::RgbImage latest_image;
@@ -111,77 +168,40 @@ int gui_command(const GlobalOptions& g, const std::string& scene_path, const std
 
   // Simulation thread.
   std::thread sim_thread([&] {
-    analysis::SpacetimeSampler sampler(scene.sim.height_m, scene.output.bin_height_m, scene.sim.width_m, scene.sim.depth_m);
-    analysis::WaveTracker tracker(sampler.heights_m(), tracker_config(scene));
-    SpacetimeHistory history(sampler.heights_m(), 2048);
-    const int chunk = sample_every_steps(scene);
-    const int frame_steps = std::max(chunk, static_cast<int>(std::lround(0.02 / scene.sim.dt_s)));
+    analysis::WaveTracker tracker(run.heights_m(), tracker_config(scene));
+    SpacetimeHistory history(run.heights_m(), 2048);
+    run.add_feed([&](Frame f) {
+      for (const auto& c : f.columns) {
+        tracker.add_column(c);
+        history.add(c);
+      }
+    });
+    // Steps per drawn frame: 0.02 s, in whole sample chunks.
+    const int chunk = run.schedule().sample_every;
+    const std::int64_t frame_steps = (std::max(chunk, static_cast<int>(std::lround(0.02 / scene.sim.dt_s))) + chunk - 1) / chunk * chunk;
     auto last = std::chrono::steady_clock::now();
     double rate = NAN;
     std::string message = "settled; press Open outlet to start the flow";
     try {
       while (!done) {
-        bool running, step_once;
-        {
-          std::lock_guard lock(cmd.m);
-          if (cmd.quit) break;
-          if (cmd.open_outlet && !e.outlet_open()) {
-            e.open_outlet();
-            message = "outlet opened at t = " + std::to_string(e.time_s()) + " s";
-          }
-          cmd.open_outlet = false;
-          if (std::isfinite(cmd.gravity_g)) e.set_gravity_g(cmd.gravity_g);
-          if (std::isfinite(cmd.modulus_pa)) e.set_youngs_modulus(cmd.modulus_pa);
-          cmd.gravity_g = cmd.modulus_pa = NAN;
-          running = cmd.running;
-          step_once = cmd.step_once;
-          cmd.step_once = false;
-        }
+        const Commands::Taken next = cmd.apply(e, &message);
+        if (next.quit) break;
+        const bool running = next.running, step_once = next.step_once;
         if (!running && !step_once) {
           std::this_thread::sleep_for(std::chrono::milliseconds(10));
         } else {
-          const auto t0 = std::chrono::steady_clock::now();
-          for (int done_steps = 0; done_steps < frame_steps; done_steps += chunk) {
-            e.step(chunk);
-            sampler.sample(e.time_s(), e.particles().y, e.particles().vy, e.particles().radius);
-          }
-          rate = e.particle_count() * static_cast<double>(frame_steps) /
-                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-          for (const auto& c : sampler.take_new_columns()) {
-            tracker.add_column(c);
-            history.add(c);
-          }
+          const double particle_steps0 = run.particle_steps(), wall0 = run.stepping_wall_s();
+          run.advance(run.step() + frame_steps);
+          if (!run.error().empty()) throw sim::SimError(run.error());
+          rate = (run.particle_steps() - particle_steps0) / (run.stepping_wall_s() - wall0);
         }
         const auto now = std::chrono::steady_clock::now();
         if (std::chrono::duration<double>(now - last).count() < 0.05 && !step_once) continue;
         last = now;
         LiveFrame f;
-        f.input = render::make_frame_input(e.snapshot(), scene.sim);
-        f.input.time_s = e.time_s();
-        const double range = vy_range.load();
-        f.input.vy_min_m_per_s = -range;
-        f.input.vy_max_m_per_s = range;
-        if (zoom.load() > 1.0) {
-          // A window of 1/zoom of the filled height, centred at the chosen fraction of it, full width.
-          double top = 0;
-          for (double y : f.input.y_m) top = std::max(top, y);
-          const double h = (top + scene.sim.radius_m()) / zoom.load();
-          const double yc = zoom_centre.load() * (top + scene.sim.radius_m());
-          const double y0 = std::max(0.0, yc - 0.5 * h);
-          f.input.zoom = render::WindowM{0.0, y0, scene.sim.width_m, y0 + h};
-        }
-        f.input.spacetime.times_s = history.times_s();
-        f.input.spacetime.heights_m = history.heights_m();
-        f.input.spacetime.vy_m_per_s = history.vy_m_per_s();
-        f.input.spacetime.vmin_m_per_s = -range;
-        f.input.spacetime.vmax_m_per_s = range;
+        f.input = live_frame_input(e, scene, history, vy_range.load(), zoom.load(), zoom_centre.load());
         const std::vector<analysis::LiveFront> live = tracker.live_fronts();
         for (const auto& lf : live) f.input.fronts.push_back(render::to_front_mark(lf));
-        f.input.labels.gravity_g = e.config().gravity_g;
-        f.input.labels.youngs_modulus_pa = e.config().youngs_modulus_pa;
-        f.input.labels.outlet_width_m = scene.sim.outlet_width_m;
-        f.input.labels.gamma = analysis::derived(e.config()).gamma;
-        f.input.labels.title = scene.name;
         auto& r = f.readout;
         r.time_s = e.time_s();
         r.step = e.step_count();

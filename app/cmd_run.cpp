@@ -1,13 +1,10 @@
 // silo run: settle (or load the cached packing), open the outlet, drain, measuring in situ.
 //
-// Threads: this (simulation) thread steps the engine, samples the spacetime column every
-// sample interval, and publishes a Frame at every frame time (and a data-only Frame every
-// 0.05 s) into a bounded blocking channel; the consumer thread feeds the tracker, the store and
-// the renderer. Movie mode loses no frame and keeps memory flat: the channel blocks when full.
+// Threads: this (simulation) thread advances the InSituRun (app/run/), which steps the engine,
+// samples the spacetime column every sample interval and publishes a Frame at every frame time
+// (and a data-only Frame every 0.05 s) to the ConsumerThread (app/run/consumer_thread.h), whose
+// bounded blocking channel feeds the tracker, the store and the renderer.
 #include <nlohmann/json.hpp>
-#include <sys/resource.h>
-#include <sys/syscall.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -15,7 +12,6 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
-#include <thread>
 
 #include "analysis/derived.h"
 #include "analysis/discharge.h"
@@ -25,23 +21,23 @@
 #include "app/output_dir.h"
 #include "app/packing_cache.h"
 #include "app/run_consumer.h"
-#include "app/sampling.h"
 #include "app/scene_file.h"
 #include "app/scene_keys.h"
 #include "app/render_output.h"
+#include "app/run/consumer_thread.h"
+#include "app/run/drain_schedule.h"
+#include "app/run/in_situ_run.h"
 #include "app/sinks.h"
 #include "app/store_output.h"
 #include "app/store/analysis_bridge.h"
 #include "app/store/store_reader.h"
 #include "app/summary.h"
-#include "pipeline/channel.h"
 #include "pipeline/signals.h"
 
 namespace silo::app {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr double kDataFrameInterval_s = 0.05;  // data-only frames carry columns and exits at least this often
 
 // When a run fails on a step taken from the contact rule, say so and how to take a smaller one.
 std::string time_step_hint(const sim::SimConfig& c) {
@@ -52,19 +48,6 @@ std::string time_step_hint(const sim::SimConfig& c) {
                 " fraction, or --set time.dt_rule=fixed with time.dt_s, may carry this case)",
                 c.dt_s, c.dt_contact_fraction);
   return buf;
-}
-
-// Step numbers (after the opening) at which frames are drawn: k * frame_interval and frame_times_s.
-std::vector<std::int64_t> frame_steps(const Scene& s) {
-  std::vector<std::int64_t> out;
-  const double dt = s.sim.dt_s, end = s.sim.drain_time_s;
-  if (s.output.frame_interval_s > 0)
-    for (int k = 0; k * s.output.frame_interval_s <= end + 1e-12; ++k) out.push_back(std::llround(k * s.output.frame_interval_s / dt));
-  for (double t : s.output.frame_times_s)
-    if (t <= end) out.push_back(std::llround(t / dt));
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  return out;
 }
 
 // What --resume needs from the stored run, read before the file is reopened for writing.
@@ -133,13 +116,14 @@ int run_command(const GlobalOptions& g, const RunOptions& o) {
   };
   rec.packing_settled = analysis::measure_packing(e.snapshot(), scene.sim);
 
-  const int sample_every = sample_every_steps(scene);
-  analysis::SpacetimeSampler sampler(scene.sim.height_m, scene.output.bin_height_m, scene.sim.width_m, scene.sim.depth_m);
-  RunConsumer consumer(scene, sampler.heights_m());
+  RunSchedule schedule = drain_schedule(scene, resume.has_value());
+  schedule.stop = pipeline::stop_requested;
+  InSituRun run(scene, std::move(prep.engine), std::move(schedule));
+  RunConsumer consumer(scene, run.heights_m());
   if (resume)
-    consumer.add_sink(std::make_unique<StoreOutput>(scene, resume->store_path, sampler.heights_m()));
+    consumer.add_sink(std::make_unique<StoreOutput>(scene, resume->store_path, run.heights_m()));
   else
-    consumer.add_sink(std::make_unique<StoreOutput>(scene, out, sampler.heights_m()));
+    consumer.add_sink(std::make_unique<StoreOutput>(scene, out, run.heights_m()));
   RenderOutput* renderer = add_render_sink(consumer, scene, out, o.no_render, progress);
   if (resume) {
     // The stored columns and exits feed the tracker and the panel again (not the store).
@@ -149,98 +133,31 @@ int run_command(const GlobalOptions& g, const RunOptions& o) {
     consumer.replay(before);
   }
 
-  // The consumer thread.
-  pipeline::Channel<Frame> channel(4, pipeline::ChannelMode::Blocking);
-  std::exception_ptr consumer_error;
-  std::thread consumer_thread([&] {
-    // Below the simulation threads in priority (and so the ffmpeg child it starts): on a machine whose
-    // cores the simulation fills, the drawing waits for them rather than stalling an OpenMP team.
-    setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);
-    try {
-      while (auto f = channel.pop()) consumer.consume(*f);
-    } catch (...) {
-      consumer_error = std::current_exception();
-      pipeline::request_stop();
-      while (channel.pop()) {
-      }
-    }
-  });
+  ConsumerThread consumer_thread(consumer);
+  run.add_feed([&](Frame f) { consumer_thread.push(std::move(f)); });
 
   pipeline::install_stop_handlers();
-  const std::vector<std::int64_t> draws = frame_steps(scene);
-  std::size_t next_draw = 0;
-  const std::int64_t total_steps = std::llround(scene.sim.drain_time_s / scene.sim.dt_s);
-  const std::int64_t checkpoint_every = std::max<std::int64_t>(1, std::llround(scene.output.checkpoint_interval_s / scene.sim.dt_s));
-  const std::int64_t first_step = e.step_count();
-  while (next_draw < draws.size() && draws[next_draw] < first_step) ++next_draw;
-  const std::int64_t data_every = std::max<std::int64_t>(1, std::llround(kDataFrameInterval_s / scene.sim.dt_s));
-  std::size_t exits_published = e.exits().size();
-  double particle_steps = 0;
+  std::int64_t last_progress_step = 0;
+  auto last_progress = Clock::now();
+  run.after_chunk = [&](const InSituRun& r) {
+    const auto now = Clock::now();
+    const double since = std::chrono::duration<double>(now - last_progress).count();
+    if (since <= 0.25) return;
+    char extra[96];
+    std::snprintf(extra, sizeof extra, "%zu particles left, %zu discharged", e.particle_count(), e.exits().size());
+    progress.update("drain", e.time_s(), scene.sim.drain_time_s, (r.step() - last_progress_step) / since, extra);
+    last_progress = now;
+    last_progress_step = r.step();
+  };
   const auto drain0 = Clock::now();
-  auto publish = [&](bool draw, bool final) {
-    Frame f;
-    if (final || (e.step_count() > first_step && e.step_count() % checkpoint_every == 0))
-      f.checkpoint = std::make_shared<const sim::Checkpoint>(e.checkpoint());
-    f.time_s = e.time_s();
-    f.step = e.step_count();
-    f.draw = draw;
-    f.final = final;
-    if (draw) f.snapshot = std::make_shared<const sim::Snapshot>(e.snapshot());
-    f.columns = sampler.take_new_columns();
-    f.exits.assign(e.exits().begin() + static_cast<std::ptrdiff_t>(exits_published), e.exits().end());
-    exits_published = e.exits().size();
-    f.discharged = static_cast<std::int64_t>(e.exits().size());
-    f.particles_left = static_cast<std::int64_t>(e.particle_count());
-    channel.push(std::move(f));
-  };
-  auto sample = [&] {
-    const sim::Particles& p = e.particles();
-    sampler.sample(e.time_s(), p.y, p.vy, p.radius);
-  };
-
-  if (!resume) sample();
-  try {
-    std::int64_t step = first_step;
-    std::int64_t last_progress_step = 0;
-    auto last_progress = Clock::now();
-    while (step < total_steps && !pipeline::stop_requested()) {
-      const bool draw_now = next_draw < draws.size() && draws[next_draw] == step;
-      if (draw_now) ++next_draw;
-      const bool checkpoint_now = step > first_step && step % checkpoint_every == 0;
-      if (draw_now || step % data_every == 0 || checkpoint_now) publish(draw_now, false);
-      if (step == total_steps / 2) rec.packing_flow = analysis::measure_packing(e.snapshot(), scene.sim);
-      // Step to the next sample, frame, data frame, checkpoint or the midpoint, whichever comes first.
-      std::int64_t target = std::min(total_steps, (step / sample_every + 1) * sample_every);
-      if (next_draw < draws.size()) target = std::min(target, draws[next_draw]);
-      target = std::min(target, (step / data_every + 1) * data_every);
-      target = std::min(target, (step / checkpoint_every + 1) * checkpoint_every);
-      if (step < total_steps / 2) target = std::min(target, total_steps / 2);
-      const int n = static_cast<int>(target - step);
-      particle_steps += static_cast<double>(e.particle_count()) * n;
-      e.step(n);
-      step = target;
-      if (step % sample_every == 0) sample();
-      const auto now = Clock::now();
-      const double since = std::chrono::duration<double>(now - last_progress).count();
-      if (since > 0.25) {
-        char extra[96];
-        std::snprintf(extra, sizeof extra, "%zu particles left, %zu discharged", e.particle_count(), e.exits().size());
-        progress.update("drain", e.time_s(), scene.sim.drain_time_s, (step - last_progress_step) / since, extra);
-        last_progress = now;
-        last_progress_step = step;
-      }
-    }
-    const bool draw_last = next_draw < draws.size() && draws[next_draw] <= step;
-    publish(draw_last || pipeline::stop_requested(), true);
-  } catch (const sim::SimError& err) {
-    rec.error = err.what() + time_step_hint(scene.sim);
-    progress.message(std::string("error: ") + err.what());
-    publish(true, true);  // keep the state at the failure
+  run.advance(RunSchedule::kNoEnd);
+  if (!run.error().empty()) {
+    rec.error = run.error() + time_step_hint(scene.sim);
+    progress.message("error: " + run.error());
   }
   progress.finish();
   rec.drain_wall_s = std::chrono::duration<double>(Clock::now() - drain0).count();
-  channel.close();
-  consumer_thread.join();
+  const std::exception_ptr consumer_error = consumer_thread.close_and_join();
   pipeline::uninstall_stop_handlers();
   if (pipeline::stop_requested() && !consumer_error) {
     rec.interrupted = true;
@@ -249,11 +166,12 @@ int run_command(const GlobalOptions& g, const RunOptions& o) {
 
   rec.steps = e.step_count();
   rec.simulated_s = e.time_s();
-  rec.particle_steps = particle_steps;
+  rec.particle_steps = run.particle_steps();
+  if (!run.packings().empty()) rec.packing_flow = run.packings().front();
   rec.discharged = static_cast<std::int64_t>(e.exits().size());
   rec.particles_left = static_cast<std::int64_t>(e.particle_count());
   rec.max_overlap_ratio = e.max_overlap_seen();
-  rec.sample_interval_s = sample_every * scene.sim.dt_s;
+  rec.sample_interval_s = run.schedule().sample_every * scene.sim.dt_s;
   rec.frames_drawn = consumer.frames_drawn();
   rec.waves = consumer.finish();
   rec.discharge = analysis::fit_discharge(consumer.exit_times_s(), 0.0);  // t = 0 is the opening

@@ -1,7 +1,8 @@
-// One drain of `silo accuracy`: a rung's engine from the shared start (the reference's checkpoint
-// at the opening), stepped for the drain time in chunks of the sample interval, sampling the
-// spacetime column after each chunk, with bulk φ measured at a few snapshots. Only the stepping is
-// timed (steady_clock), so the speed-up compares the engines, not the measuring.
+// One drain of `silo accuracy`: an InSituRun (app/run/) of a rung's engine from the shared start
+// (the reference's checkpoint at the opening), stepped for the drain time in chunks of the sample
+// interval, sampling the spacetime column after each chunk (and at the end), with bulk φ measured
+// at a few snapshots. Only the stepping is timed (steady_clock), so the speed-up compares the
+// engines, not the measuring.
 //
 // A Drain advances in windows (advance(until_s)), so the command can interleave the rungs: each
 // takes the next window of simulated time in turn, and a change in the load of a shared machine
@@ -15,12 +16,9 @@
 #include "analysis/spacetime.h"
 #include "app/accuracy/accuracy_metrics.h"
 #include "app/progress.h"
+#include "app/run/in_situ_run.h"
 #include "app/scene.h"
 #include "sim/checkpoint.h"
-
-namespace silo::sim {
-class Engine;
-}
 
 namespace silo::app {
 
@@ -53,7 +51,7 @@ class Drain {
   // Steps up to the last whole step at or before until_s (and at most to the drain's end).
   void advance(double until_s);
   // True when the drain has reached its end or failed.
-  bool done() const { return step_ >= total_ || !run_.error.empty(); }
+  bool done() const { return run_.finished(); }
   // Simulated time reached, s.
   double time_s() const;
   // Particles still in the silo.
@@ -62,16 +60,11 @@ class Drain {
   DrainRun finish();
 
  private:
-  void sample();
   Scene scene_;
   DrainSettings s_;
-  std::unique_ptr<sim::Engine> e_;
-  analysis::SpacetimeSampler sampler_;
-  std::vector<analysis::Column> columns_;
-  std::vector<double> phi_;
-  DrainRun run_;
-  std::int64_t total_ = 0, step_ = 0;
-  int next_phi_ = 1;                       // snapshot k at step k * total / kPhiSnapshots
+  InSituRun run_;
+  std::vector<analysis::Column> columns_;  // every sampled column, collected from the run's frames
+  std::vector<double> window_wall_s_;
 };
 
 }  // namespace silo::app
