@@ -45,13 +45,6 @@ inline std::vector<FrontMark> to_front_marks(const analysis::WaveReport& r) {
   return out;
 }
 
-// Copies a spacetime field (times, heights, vy) into the panel's input; the colour range is kept.
-inline void set_spacetime(const analysis::SpacetimeField& f, SpacetimeField* out) {
-  out->times_s = f.time_s;
-  out->heights_m = f.height_m;
-  out->vy_m_per_s = f.vy_m_per_s;
-}
-
 // Wave speed and frequency (value ± error; NaN stays "unresolved") from a report into the labels.
 inline void set_wave_labels(const analysis::WaveReport& r, FrameLabels* l) {
   l->speed_m_per_s = r.speed_m_per_s.resolved ? r.speed_m_per_s.value : kNaN;

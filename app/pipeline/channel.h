@@ -11,7 +11,7 @@
 // returning the items already queued and then std::nullopt ("closed and drained").
 // Alternatives weighed: a lock-free ring buffer buys nothing at a frame every ~10-100 ms and makes the
 // Latest drop policy and close() much harder to get right; one mutex is easy to check under TSan.
-// To send each item to two consumers (renderer and store), use FanOut (fan_out.h) over two channels.
+// Two consumers of every item (renderer and store) are one consumer thread doing both in order (app/run_consumer.h).
 #pragma once
 #include <condition_variable>
 #include <cstddef>

@@ -1,4 +1,4 @@
-# Tests of app/: the pipeline (channel, fan-out, stop flag) and the HDF5 store.
+# Tests of app/: the pipeline (channel, stop flag) and the HDF5 store.
 # The pipeline test is the one to run under ThreadSanitizer: configure with -DSILO_TSAN=ON (docs/store.md).
 
 add_executable(test_app_pipeline channel_test.cpp signals_test.cpp)

@@ -1,4 +1,4 @@
-// Channel<T> and FanOut<T>: ordering, loss, bounds, close semantics. No test depends on timing:
+// Channel<T>: ordering, loss, bounds, close semantics. No test depends on timing:
 // "slow" consumers and "blocked" producers are forced by waiting on the channel's own counters.
 #include <gtest/gtest.h>
 
@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "app/pipeline/channel.h"
-#include "app/pipeline/fan_out.h"
 
 namespace silo::pipeline {
 namespace {
@@ -232,57 +231,6 @@ TEST(Channel, BlockingManyToManyLosesNothing) {
     }
   }
   EXPECT_LE(channel.stats().max_size, 3u);
-}
-
-// FanOut over two Blocking channels (movie mode): both consumers receive every frame, in order,
-// sharing one immutable object per frame.
-TEST(FanOut, BothConsumersReceiveEveryItemInOrder) {
-  constexpr int kItems = 1000;
-  using Item = std::shared_ptr<const int>;
-  Channel<Item> render(2, ChannelMode::Blocking);
-  Channel<Item> store(3, ChannelMode::Blocking);
-  FanOut<Item> fan({&render, &store});
-  std::vector<int> got_render, got_store;
-  std::vector<const int*> addr_render, addr_store;
-  std::thread render_thread([&] {
-    while (auto v = render.pop()) {
-      got_render.push_back(**v);
-      addr_render.push_back(v->get());
-    }
-  });
-  std::thread store_thread([&] {
-    while (auto v = store.pop()) {
-      got_store.push_back(**v);
-      addr_store.push_back(v->get());
-    }
-  });
-  std::vector<Item> keep;  // keep items alive so addresses stay unique
-  for (int i = 0; i < kItems; ++i) {
-    keep.push_back(std::make_shared<const int>(i));
-    ASSERT_EQ(fan.push(keep.back()), 2u);
-  }
-  fan.close();
-  render_thread.join();
-  store_thread.join();
-  ASSERT_EQ(got_render.size(), static_cast<std::size_t>(kItems));
-  ASSERT_EQ(got_store.size(), static_cast<std::size_t>(kItems));
-  for (int i = 0; i < kItems; ++i) {
-    EXPECT_EQ(got_render[i], i);
-    EXPECT_EQ(got_store[i], i);
-    EXPECT_EQ(addr_render[i], addr_store[i]);  // the same shared Frame, not a copy
-  }
-  EXPECT_LE(render.stats().max_size, 2u);
-  EXPECT_LE(store.stats().max_size, 3u);
-}
-
-// A closed consumer channel (e.g. the window was closed) does not stop the others.
-TEST(FanOut, ClosedChannelRefusesOthersStillReceive) {
-  Channel<int> a(4, ChannelMode::Blocking), b(4, ChannelMode::Latest);
-  FanOut<int> fan({&a, &b});
-  a.close();
-  EXPECT_EQ(fan.push(5), 1u);
-  EXPECT_EQ(a.pop(), std::nullopt);
-  EXPECT_EQ(b.try_pop(), 5);
 }
 
 }  // namespace
