@@ -46,11 +46,14 @@ TrackerConfig flow_wave_config(const WaveScales& s) {
   t.min_front_speed_m_per_s = 0.1 * s.c0_m_per_s;
   t.flow_mask_margin_bins = 2;                      // eroded: the zone's edge stays out
   t.speed_needs_fronts = false;
-  // A trace in the speckle is a front only when it is long and clean: 12 detections over 15 bins with
-  // a speed of 5 standard errors (with the defaults, 6 over 4 at 3, the default scene's flowing zone gave
-  // 139 fronts at 30–240 m/s around a global 84 m/s; with these, about 50, most within ±30 % of it).
-  t.min_points = 12;
-  t.min_span_bins = 15;
+  // A trace in the speckle is a front only when it is long and clean: 20 detections at 5 scales over 30
+  // bins with a speed of 5 standard errors. With the static defaults (6 detections at 4 scales over 4
+  // bins) the default scene's flowing zone gave 139 "fronts" at 30–240 m/s around a global 84 m/s,
+  // most of them on no trace a person sees; with 12 over 15 bins, 55; with these, 17 at 73–129 m/s,
+  // each on a visible trace of the anomaly (docs/analysis.md).
+  t.threshold = 5;
+  t.min_points = 20;
+  t.min_span_bins = 30;
   t.min_speed_significance = 5;
   return t;
 }

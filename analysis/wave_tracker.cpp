@@ -118,6 +118,8 @@ WaveReport WaveTracker::report() const {
   std::string no_front_reason;
   if (!(dt > 0)) {
     no_front_reason = "fewer than two columns";
+  } else if (dom.empty() && !cfg_.speed_needs_fronts) {
+    no_front_reason = "no single front followed through the speckle (the whole-field estimators need none)";
   } else if (dom.empty()) {
     if (r.n_orphan_strong_detections >= 3) {
       no_front_reason = "unresolved: " + std::to_string(r.n_orphan_strong_detections) +

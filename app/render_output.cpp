@@ -1,5 +1,6 @@
 #include "app/render_output.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "analysis/derived.h"
@@ -35,9 +36,67 @@ render::FrameLabels scene_labels(const Scene& scene) {
   return l;
 }
 
+namespace {
+// Half window of the panel's detrend, in samples: the real-run tracker's (analysis/run_wave_config.h).
+constexpr int kAnomalyHalfWindow = 16;
+
+// x rounded up to 1, 2 or 5 × 10^k.
+double nice_up(double x) {
+  if (!(x > 0) || !std::isfinite(x)) return 1.0;
+  const double p = std::pow(10.0, std::floor(std::log10(x)));
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if (m * p >= x * (1 - 1e-12)) return m * p;
+  return 10 * p;
+}
+
+// A symmetric colour range from the data: the 99th percentile of |v| over the finite values, rounded
+// up (so that a few extreme bins neither set the scale nor hide a weak signal).
+double robust_range(const std::vector<double>& v) {
+  std::vector<double> a;
+  a.reserve(v.size());
+  for (double x : v)
+    if (std::isfinite(x)) a.push_back(std::abs(x));
+  if (a.empty()) return 1.0;
+  const std::size_t k = std::min(a.size() - 1, static_cast<std::size_t>(0.99 * static_cast<double>(a.size())));
+  std::nth_element(a.begin(), a.begin() + static_cast<std::ptrdiff_t>(k), a.end());
+  return nice_up(a[k]);
+}
+}  // namespace
+
 RenderOutput::RenderOutput(const Scene& scene, OutputDir& out, std::vector<double> heights_m)
-    : scene_(scene), history_(std::move(heights_m)), vy_range_(vy_range_m_per_s(scene)) {
+    : scene_(scene),
+      history_(heights_m),
+      anomaly_history_(heights_m),
+      baseline_(heights_m.size(), kAnomalyHalfWindow),
+      vy_range_(vy_range_m_per_s(scene)) {
   sink_ = std::make_unique<render::RunRenderSink>(out.path(), render_options(scene));
+}
+
+void RenderOutput::add_columns(const Frame& f) {
+  std::vector<double> delayed, base, residual;
+  for (const auto& c : f.columns) {
+    history_.add(c);
+    pending_times_.push_back(c.time_s);
+    if (!baseline_.push(c.vy_m_per_s, delayed, base, residual)) continue;
+    anomaly_history_.add(analysis::Column{pending_times_.front(), residual});
+    pending_times_.pop_front();
+  }
+}
+
+render::SpacetimeField RenderOutput::panel_field(bool anomaly) const {
+  const SpacetimeHistory& h = anomaly ? anomaly_history_ : history_;
+  render::SpacetimeField f;
+  f.times_s = h.times_s();
+  f.heights_m = h.heights_m();
+  f.vy_m_per_s = h.vy_m_per_s();
+  const double range = robust_range(f.vy_m_per_s);
+  f.vmin_m_per_s = -range;
+  f.vmax_m_per_s = range;
+  f.quantity = anomaly ? "v_y − running median, ±P99" : "mean v_y, ±P99";
+  f.t_axis_min_s = 0.0;
+  f.t_axis_max_s = scene_.sim.drain_time_s;
+  if (column_top_m_ > 0) f.h_axis_max_m = 1.05 * column_top_m_;
+  return f;
 }
 
 namespace {
@@ -51,19 +110,14 @@ std::vector<render::FrontMark> front_marks(const analysis::RunWaves& w) {
 }  // namespace
 
 void RenderOutput::consume(const Frame& f, const WaveTrackers& trackers) {
-  for (const auto& c : f.columns) history_.add(c);
+  add_columns(f);
   if (!f.draw || !f.snapshot) return;
   render::FrameInput in = render::make_frame_input(*f.snapshot, scene_.sim);
   in.time_s = f.time_s;
   in.vy_min_m_per_s = -vy_range_;
   in.vy_max_m_per_s = vy_range_;
-  in.spacetime.times_s = history_.times_s();
-  in.spacetime.heights_m = history_.heights_m();
-  in.spacetime.vy_m_per_s = history_.vy_m_per_s();
-  in.spacetime.vmin_m_per_s = -vy_range_;
-  in.spacetime.vmax_m_per_s = vy_range_;
-  in.spacetime.t_axis_min_s = 0.0;
-  in.spacetime.t_axis_max_s = scene_.sim.drain_time_s;
+  for (std::size_t i = 0; i < in.y_m.size(); ++i) column_top_m_ = std::max(column_top_m_, in.y_m[i] + in.radius_m[i]);
+  in.spacetime = panel_field(scene_.render.spacetime_panel == SpacetimePanel::Anomaly);
   in.labels = scene_labels(scene_);
   // The tracker's state now: the running estimates with their errors (what summary.json will say at
   // the last frame), the live fronts and the finished ones.
@@ -74,15 +128,12 @@ void RenderOutput::consume(const Frame& f, const WaveTrackers& trackers) {
 }
 
 void RenderOutput::finish(const analysis::RunWaves& report) {
-  render::SpacetimeField field;
-  field.times_s = history_.times_s();
-  field.heights_m = history_.heights_m();
-  field.vy_m_per_s = history_.vy_m_per_s();
-  field.vmin_m_per_s = -vy_range_;
-  field.vmax_m_per_s = vy_range_;
+  // Both views of the whole run: raw vy (spacetime.png) and the anomaly (spacetime_anomaly.png).
   render::FrameLabels l = scene_labels(scene_);
   render::set_wave_labels(report, &l);
-  sink_->finish(field, front_marks(report), l);
+  const std::vector<render::FrontMark> marks = front_marks(report);
+  sink_->write_spacetime("spacetime_anomaly.png", panel_field(true), marks, l);
+  sink_->finish(panel_field(false), marks, l);
 }
 
 }  // namespace silo::app

@@ -1,8 +1,10 @@
 // The renderer as a sink of a run: each drawn Frame becomes a PNG and a movie frame with the live
 // spacetime panel and the tracked fronts; the end of the run writes the whole-run spacetime image.
 #pragma once
+#include <deque>
 #include <memory>
 
+#include "analysis/baseline.h"
 #include "app/output_dir.h"
 #include "app/run_consumer.h"
 #include "app/spacetime_history.h"
@@ -20,17 +22,22 @@ class RenderOutput : public FrameSink {
   RenderOutput(const Scene& scene, OutputDir& out, std::vector<double> heights_m);
   void consume(const Frame& f, const WaveTrackers& trackers) override;
   void finish(const analysis::RunWaves& report) override;
-  void replay(const Frame& f) override {
-    for (const auto& c : f.columns) history_.add(c);
-  }
+  void replay(const Frame& f) override { add_columns(f); }
   render::RenderTimings timings() const { return sink_->timings(); }
   const std::string& error() const { return sink_->error(); }
 
  private:
+  void add_columns(const Frame& f);
+  // The panel's field (raw vy or its anomaly) with its height axis and robust colour range.
+  render::SpacetimeField panel_field(bool anomaly) const;
   const Scene& scene_;
   std::unique_ptr<render::RunRenderSink> sink_;
-  SpacetimeHistory history_;
-  double vy_range_ = 1.0;
+  SpacetimeHistory history_;          // raw mean vy
+  SpacetimeHistory anomaly_history_;  // vy − centred running median (the tracker's detrend), delayed by its half window
+  analysis::CentredBaseline baseline_;
+  std::deque<double> pending_times_;  // times of the columns the baseline still holds back
+  double vy_range_ = 1.0;             // the discs' colour range
+  double column_top_m_ = 0;           // highest particle top seen (the column only shrinks)
 };
 
 }  // namespace silo::app

@@ -23,8 +23,13 @@ struct OutputConfig {
   double checkpoint_interval_s = 1.0;    // output.checkpoint_interval_s (simulated seconds)
 };
 
+// What the frames' spacetime panel shows: the field the tracker reads (vy minus its centred running
+// median per bin, where the waves show), or raw mean vy (where the flowing zone dominates).
+enum class SpacetimePanel { Anomaly, Vy };
+
 struct RenderConfig {
   double vy_range_m_per_s = 0.0;         // render.vy_range_m_per_s (colour range +-; 0 = from the scene)
+  SpacetimePanel spacetime_panel = SpacetimePanel::Anomaly;  // render.spacetime_panel
   std::vector<double> zoom_m;            // render.zoom_m = [x0, y0, x1, y1] (empty = the filled column)
 };
 

@@ -201,6 +201,9 @@ std::vector<SceneKey> make_keys() {
       real("output.checkpoint_interval_s", "simulated seconds between checkpoints in run.h5", REF(output.checkpoint_interval_s)),
       real("render.vy_range_m_per_s", "colour range of vy, +- m/s (0 = from the scene)", REF(render.vy_range_m_per_s)),
       real_list("render.zoom_m", "view window [x0, y0, x1, y1], m (empty = the filled column)", REF(render.zoom_m)),
+      choice<SpacetimePanel>("render.spacetime_panel",
+                             "the frames' spacetime panel: \"anomaly\" (vy minus its running median per bin, what the tracker reads) or \"vy\" (raw mean vy)",
+                             {{"anomaly", SpacetimePanel::Anomaly}, {"vy", SpacetimePanel::Vy}}, REF(render.spacetime_panel)),
   };
 }
 

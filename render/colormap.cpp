@@ -88,7 +88,7 @@ const ColorMap& ColorMap::cool_warm() {
       const Vec3 c = msh_interpolate(cool, warm, static_cast<double>(i) / (kSize - 1));
       m.table_[i] = {to_byte(c[0]), to_byte(c[1]), to_byte(c[2])};
     }
-    m.no_data_ = {235, 235, 235};
+    m.no_data_ = {236, 226, 198};  // a pale sand, not a grey: the map's own middle (zero) is a light grey
     return m;
   }();
   return map;

@@ -283,7 +283,7 @@ Layout build_frame(const FrameInput& in, int width_px, int height_px, DrawList* 
   if (!L.spacetime.px.empty()) {
     draw_field(in.spacetime, L.spacetime, cmap, &out->canvas);
     annotate_spacetime(in.spacetime, in.fronts, in.time_s, L, false, out);
-    annotate_bar(L.spacetime_bar, L.spacetime.vmin_m_per_s, L.spacetime.vmax_m_per_s, "mean v_y (m/s)", fp, cmap,
+    annotate_bar(L.spacetime_bar, L.spacetime.vmin_m_per_s, L.spacetime.vmax_m_per_s, in.spacetime.quantity + " (m/s)", fp, cmap,
                  out);
   }
   // Header: time and scene on the first line, wave measurements on the second.
@@ -303,9 +303,9 @@ Layout build_spacetime_image(const SpacetimeField& field, const std::vector<Fron
   out->clear_overlays();
   draw_field(field, L.spacetime, cmap, &out->canvas);
   annotate_spacetime(field, fronts, kNaN, L, true, out);
-  annotate_bar(L.spacetime_bar, L.spacetime.vmin_m_per_s, L.spacetime.vmax_m_per_s, "mean v_y (m/s)", L.font_px,
+  annotate_bar(L.spacetime_bar, L.spacetime.vmin_m_per_s, L.spacetime.vmax_m_per_s, field.quantity + " (m/s)", L.font_px,
                cmap, out);
-  std::string title = "spacetime: mean v_y     " + speed_line(labels, fronts);
+  std::string title = "spacetime: " + field.quantity + "     " + speed_line(labels, fronts);
   if (!labels.title.empty()) title = labels.title + "     " + title;
   add_text(out, title, L.spacetime.px.x0, height_px - 0.5 * L.font_px, L.font_px, HAlign::Left, VAlign::Top, 0,
            kInk, true);

@@ -65,6 +65,8 @@ struct SpacetimeField {
   double vmax_m_per_s = kNaN;
   double t_axis_max_s = kNaN;              // right end of the time axis (NaN = max(current time, last sample))
   double t_axis_min_s = kNaN;              // left end (NaN = first sample, or 0)
+  double h_axis_max_m = kNaN;              // top of the height axis (NaN = the top bin's edge), e.g. the column's top
+  std::string quantity = "mean v_y";       // what the field holds (the legend and the title say it, in m/s)
 };
 
 // What one frame shows.

@@ -34,6 +34,7 @@ void height_axis(const SpacetimeField& f, double fallback_m, double* h0, double*
     const double dh = (h.back() - h.front()) / (h.size() - 1);
     *h0 = h.front() - 0.5 * dh;
     *h1 = h.back() + 0.5 * dh;
+    if (f.h_axis_max_m > *h0 && f.h_axis_max_m < *h1) *h1 = f.h_axis_max_m;  // the column, not the whole silo
   } else if (h.size() == 1) {
     *h0 = 0.0;
     *h1 = std::max(2.0 * h[0], 1.0);

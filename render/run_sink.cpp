@@ -94,17 +94,21 @@ bool RunRenderSink::finish(const SpacetimeField& field, const std::vector<FrontM
     }
   }
   mp4_.reset();
+  ok = write_spacetime("spacetime.png", field, fronts, labels) && ok;
+  finished_ = true;
+  return ok && error_.empty();
+}
+
+bool RunRenderSink::write_spacetime(const std::string& file_name, const SpacetimeField& field,
+                                    const std::vector<FrontMark>& fronts, const FrameLabels& labels) {
   renderer_->resize(opt_.spacetime_width_px, opt_.spacetime_height_px);
   RgbImage img;
   renderer_->render_spacetime(field, fronts, labels, &img);
   std::string err;
-  if (!write_png((std::filesystem::path(out_dir_) / "spacetime.png").string(), img, &err)) {
-    error_ += err + "\n";
-    ok = false;
-  }
+  const bool ok = write_png((std::filesystem::path(out_dir_) / file_name).string(), img, &err);
+  if (!ok) error_ += err + "\n";
   renderer_->resize(opt_.width_px, opt_.height_px);
-  finished_ = true;
-  return ok && error_.empty();
+  return ok;
 }
 
 RenderTimings RunRenderSink::timings() const {

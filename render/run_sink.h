@@ -52,6 +52,9 @@ class RunRenderSink {
   bool add_frame(FrameInput in);
   // Closes the movie and writes spacetime.png; returns false if any sink failed (see error()).
   bool finish(const SpacetimeField& field, const std::vector<FrontMark>& fronts, const FrameLabels& labels);
+  // Writes another whole-run spacetime image (e.g. spacetime_anomaly.png) into the output folder.
+  bool write_spacetime(const std::string& file_name, const SpacetimeField& field, const std::vector<FrontMark>& fronts,
+                       const FrameLabels& labels);
   // Median timings so far.
   RenderTimings timings() const;
   // Last image drawn (for a GUI preview or a test).
