@@ -43,6 +43,7 @@ struct SimConfig {
   double settle_ke_per_particle_j = 1e-5;  // protocol.settle_ke_j (kinetic energy per particle to stop settling)
   double settle_max_time_s = 40.0;         // protocol.settle_max_time_s
   double settle_damping_per_s = 2.0;       // protocol.settle_damping_per_s (temporary drag while settling)
+  double settle_extension = 1.0;           // protocol.settle_extension (low-drag extension, in units of settle_max_time_s; 0 = none)
   double drain_time_s = 5.0;               // protocol.drain_time_s
   // model.*
   Dimension dimension = Dimension::Quasi2D;  // model.dimension

@@ -55,6 +55,7 @@ std::vector<ConfigIssue> validate(const SimConfig& c) {
   range("gravity.g", c.gravity_g, 0, 1e3, false, "must be >= 0 (in multiples of g = 9.8 m/s^2; the paper uses 0.1 to 20)");
   range("neighbours.skin_m", c.skin_m, 0, 10 * c.diameter_m, true, "must be > 0 and at most 10 diameters");
   range("protocol.settle_max_time_s", c.settle_max_time_s, 0, 1e6, false, "must be >= 0 s");
+  range("protocol.settle_extension", c.settle_extension, 0, 100, false, "must be in [0, 100] (in units of protocol.settle_max_time_s; 0 = stop at the cap)");
   range("protocol.drain_time_s", c.drain_time_s, 0, 1e6, false, "must be >= 0 s");
   range("protocol.settle_ke_j", c.settle_ke_per_particle_j, 0, 1e12, true, "must be > 0 J");
   range("time.dt_contact_fraction", c.dt_contact_fraction, 0, 0.2, true, "must be in (0, 0.2] (0.02 = 50 steps per collision)");
