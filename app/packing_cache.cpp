@@ -4,7 +4,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
+
+#include <nlohmann/json.hpp>
+#include <unistd.h>
 
 #include "sim/checkpoint_io.h"
 
@@ -20,12 +24,12 @@ std::string cache_directory() {
 std::string settle_key(const sim::SimConfig& c) {
   std::ostringstream s;
   s.precision(17);
-  // Version tag first: bump it when the engine's settling changes.
-  s << "v2|" << c.count << '|' << c.diameter_m << '|' << c.density_kg_per_m3 << '|' << c.youngs_modulus_pa << '|'
+  // Version tag first: bump it when the engine's settling changes (v3: the low-drag extension).
+  s << "v3|" << c.count << '|' << c.diameter_m << '|' << c.density_kg_per_m3 << '|' << c.youngs_modulus_pa << '|'
     << c.poisson_ratio << '|' << c.restitution << '|' << c.friction << '|' << c.width_m << '|' << c.height_m << '|'
     << c.depth_m << '|' << c.gravity_g << '|' << c.dt_s << '|' << static_cast<int>(c.init) << '|' << c.seed << '|'
     << c.init_speed_m_per_s << '|' << c.settle_ke_per_particle_j << '|' << c.settle_max_time_s << '|'
-    << c.settle_damping_per_s << '|' << static_cast<int>(c.dimension) << '|' << static_cast<int>(c.precision);
+    << c.settle_damping_per_s << '|' << c.settle_extension << '|' << static_cast<int>(c.dimension) << '|' << static_cast<int>(c.precision);
   // FNV-1a 64 of the description.
   std::uint64_t h = 1469598103934665603ULL;
   for (unsigned char ch : s.str()) h = (h ^ ch) * 1099511628211ULL;
@@ -34,18 +38,81 @@ std::string settle_key(const sim::SimConfig& c) {
   return hex;
 }
 
+std::string settle_warning(const sim::SettleResult& r, const sim::SimConfig& cfg) {
+  if (r.converged) return "";
+  char b[320];
+  std::snprintf(b, sizeof b,
+                "settle did not converge: stopped at its cap of %.3g s (%lld steps) with a kinetic energy of %.2e J "
+                "per particle, above the target %.2e J; the packing was still moving when the outlet opened "
+                "(raise protocol.settle_max_time_s)",
+                r.settle_time_s, static_cast<long long>(r.settle_steps), r.ke_per_particle_j, cfg.settle_ke_per_particle_j);
+  return b;
+}
+
+std::string settle_record_path(const std::string& cache_file) {
+  const std::string ext = ".bin";
+  const bool has_ext = cache_file.size() >= ext.size() && cache_file.compare(cache_file.size() - ext.size(), ext.size(), ext) == 0;
+  return (has_ext ? cache_file.substr(0, cache_file.size() - ext.size()) : cache_file) + ".settle.json";
+}
+
+namespace {
+constexpr const char* kRecordFormat = "silo settle record 1";
+}
+
+void write_settle_record(const std::string& path, const sim::SettleResult& r) {
+  const nlohmann::json j = {{"format", kRecordFormat},
+                            {"converged", r.converged},
+                            {"kinetic_energy_per_particle_j", r.ke_per_particle_j},
+                            {"simulated_s", r.settle_time_s},
+                            {"steps", r.settle_steps},
+                            {"extended", r.extended}};
+  const std::string tmp = path + ".tmp" + std::to_string(getpid());
+  {
+    std::ofstream f(tmp, std::ios::trunc);
+    if (!f) throw std::runtime_error("cannot write " + tmp);
+    f << j.dump(2) << "\n";
+    if (!f) throw std::runtime_error("write failed: " + tmp);
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp + " to " + path);
+}
+
+bool read_settle_record(const std::string& path, sim::SettleResult& r) {
+  std::ifstream f(path);
+  if (!f) return false;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(f);
+    if (j.at("format").get<std::string>() != kRecordFormat) return false;
+    sim::SettleResult x;
+    x.converged = j.at("converged").get<bool>();
+    x.ke_per_particle_j = j.at("kinetic_energy_per_particle_j").get<double>();
+    x.settle_time_s = j.at("simulated_s").get<double>();
+    x.settle_steps = j.at("steps").get<std::int64_t>();
+    x.extended = j.value("extended", false);
+    r = x;
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 Prepared prepare_settled(const sim::SimConfig& cfg, Progress& progress, bool use_cache, bool open) {
   Prepared out;
   const std::string dir = cache_directory();
   out.cache_file = dir + "/settled-" + settle_key(cfg) + ".bin";
+  const std::string record_file = settle_record_path(out.cache_file);
   sim::Checkpoint cp;
-  if (use_cache && sim::read_checkpoint_binary(out.cache_file, cp)) {
+  sim::SettleResult record;
+  bool cached = use_cache && sim::read_checkpoint_binary(out.cache_file, cp);
+  if (cached && !read_settle_record(record_file, record)) {
+    // A packing without its settle record (an older cache): whether it converged is unknown.
+    progress.message("note: the cached packing " + out.cache_file +
+                     " has no settle record (an older silo's cache); settling afresh");
+    cached = false;
+  }
+  if (cached) {
     out.engine = std::make_unique<sim::Engine>(cfg, cp);
     out.from_cache = true;
-    out.settle.converged = true;
-    out.settle.settle_time_s = cp.time_s;
-    out.settle.settle_steps = cp.step;
-    out.settle.ke_per_particle_j = out.engine->kinetic_energy_j() / static_cast<double>(out.engine->particle_count());
+    out.settle = record;
   } else {
     const auto t0 = std::chrono::steady_clock::now();
     out.engine = std::make_unique<sim::Engine>(cfg);
@@ -58,7 +125,9 @@ Prepared prepare_settled(const sim::SimConfig& cfg, Progress& progress, bool use
       if (dt > 0.5) {
         char extra[96];
         std::snprintf(extra, sizeof extra, "KE %.2e J/particle (target %.1e)", ke, cfg.settle_ke_per_particle_j);
-        progress.update("settle", t, cfg.settle_max_time_s, (steps - last_steps) / dt, extra);
+        // Past the cap the settle is in its low-drag extension (sim/protocol.h), up to twice the cap.
+        const double t_end = t > cfg.settle_max_time_s ? (1.0 + cfg.settle_extension) * cfg.settle_max_time_s : cfg.settle_max_time_s;
+        progress.update("settle", t, t_end, (steps - last_steps) / dt, extra);
         last = now;
         last_steps = steps;
       }
@@ -70,10 +139,15 @@ Prepared prepare_settled(const sim::SimConfig& cfg, Progress& progress, bool use
       std::filesystem::create_directories(dir, ec);
       try {
         sim::write_checkpoint_binary(out.cache_file, out.engine->checkpoint());
+        write_settle_record(record_file, out.settle);
       } catch (const std::exception& e) {
         progress.message(std::string("note: could not cache the settled packing: ") + e.what());
       }
     }
+  }
+  if (const std::string w = settle_warning(out.settle, cfg); !w.empty()) {
+    progress.message("warning: " + w);
+    out.warnings.push_back(w);
   }
   if (open) sim::open_and_reset(*out.engine);
   return out;

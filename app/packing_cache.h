@@ -2,11 +2,15 @@
 // simulated time); every run that shares the parameters that settling depends on (particles,
 // material, silo width, height and depth, gravity, time step, protocol and seed, model) reuses
 // the packing. The outlet width is not among them: the plug makes the bottom flat.
-// Files: $SILO_CACHE_DIR, else $XDG_CACHE_HOME/silo, else ~/.cache/silo; settled-<key>.bin.
+// Files: $SILO_CACHE_DIR, else $XDG_CACHE_HOME/silo, else ~/.cache/silo; settled-<key>.bin, and
+// beside it settled-<key>.settle.json, the settle's own record (converged or not, final KE per
+// particle, simulated time, steps). A packing is read back with that record; a .bin without one
+// (an older silo's) is not trusted: the scene is settled afresh and both files are rewritten.
 #pragma once
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "app/progress.h"
 #include "app/scene.h"
@@ -20,11 +24,21 @@ std::string settle_key(const sim::SimConfig& cfg);     // hex digest of what set
 
 struct Prepared {
   std::unique_ptr<sim::Engine> engine;    // settled, outlet open, clock at zero
-  sim::SettleResult settle;
+  sim::SettleResult settle;               // fresh, or the cached packing's own record
   bool from_cache = false;
   std::string cache_file;
   double settle_wall_s = 0;
+  std::vector<std::string> warnings;      // settle_warning() when the settle did not converge
 };
+
+// The warning for a settle that stopped at its cap above its KE target; "" when it converged.
+// prepare_settled prints it (Progress::message); write_summary lists it in summary.json "warnings".
+std::string settle_warning(const sim::SettleResult& r, const sim::SimConfig& cfg);
+
+// The settle record next to a cached packing: <cache_file without .bin>.settle.json.
+std::string settle_record_path(const std::string& cache_file);
+void write_settle_record(const std::string& path, const sim::SettleResult& r);   // atomic; throws on failure
+bool read_settle_record(const std::string& path, sim::SettleResult& r);          // false if absent or invalid
 
 // The settled engine for a scene, from the cache or by settling (and then caching) it.
 // open = false leaves the plug in (the GUI opens it when the user asks).

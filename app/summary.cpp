@@ -2,12 +2,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 
 #include "analysis/derived.h"
 #include "analysis/json.h"
+#include "app/packing_cache.h"
 #include "app/scene_keys.h"
 
 namespace silo::app {
@@ -72,7 +74,13 @@ void write_summary(OutputDir& out, const RunRecord& r) {
   std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(r.state_hash));
   j["state_hash"] = hash;
   if (r.resumed_from_step >= 0) j["resumed_from_step"] = r.resumed_from_step;
-  j["warnings"] = r.warnings;
+  // A settle that stopped at its cap above its KE target is a warning, whoever assembled the record.
+  std::vector<std::string> warnings = r.warnings;
+  if (r.settle.settle_steps > 0 && !r.settle.converged) {
+    const std::string w = settle_warning(r.settle, s.sim);
+    if (std::find(warnings.begin(), warnings.end(), w) == warnings.end()) warnings.insert(warnings.begin(), w);
+  }
+  j["warnings"] = warnings;
   j["outputs"] = r.outputs;
   const std::string path = out.temp_path("summary.json");
   std::ofstream f(path);
