@@ -7,7 +7,8 @@
 //
 // To keep each test to a few seconds on CI's two cores the scenes are reduced by overrides: fewer
 // particles and a short settle cap (the settled state is then whatever the cap leaves, still
-// deterministic), and a few hundred flow steps. The settled hash is pinned too, so a failure says
+// deterministic; protocol.settle_extension = 0, so the cap ends the settle instead of the low-drag
+// extension that an unconverged settle otherwise gets, docs/engine.md), and a few hundred flow steps. The settled hash is pinned too, so a failure says
 // whether the settling or the flow moved.
 #include <gtest/gtest.h>
 
@@ -41,20 +42,20 @@ Hashes run_scene(const std::string& file, const std::vector<std::string>& overri
 
 // The built-in default scene (contact time-step rule, mixed precision), 600 of its 4000 spheres.
 TEST(GoldenHash, DefaultScene) {
-  const Hashes h = run_scene("assets/scenes/default.toml", {"particles.count=600", "protocol.settle_max_time_s=0.3"}, 400);
+  const Hashes h = run_scene("assets/scenes/default.toml", {"particles.count=600", "protocol.settle_max_time_s=0.3", "protocol.settle_extension=0"}, 400);
   EXPECT_EQ(h.settled, 0x2800be29dc8bc63full);
   EXPECT_EQ(h.flowed, 0x74578653a006a228ull);
 }
 
 // The hard cases of PHYSICS.md at 20 g, 300 of their 1500 spheres.
 TEST(GoldenHash, HardSoftTwentyG) {
-  const Hashes h = run_scene("assets/scenes/hard_soft_20g.toml", {"particles.count=300", "protocol.settle_max_time_s=0.3"}, 400);
+  const Hashes h = run_scene("assets/scenes/hard_soft_20g.toml", {"particles.count=300", "protocol.settle_max_time_s=0.3", "protocol.settle_extension=0"}, 400);
   EXPECT_EQ(h.settled, 0xa023cabf84c2daa4ull);
   EXPECT_EQ(h.flowed, 0x32f58931415c6d8bull);
 }
 
 TEST(GoldenHash, HardStiffTwentyG) {
-  const Hashes h = run_scene("assets/scenes/hard_stiff_20g.toml", {"particles.count=300", "protocol.settle_max_time_s=0.3"}, 400);
+  const Hashes h = run_scene("assets/scenes/hard_stiff_20g.toml", {"particles.count=300", "protocol.settle_max_time_s=0.3", "protocol.settle_extension=0"}, 400);
   EXPECT_EQ(h.settled, 0xb2db6792ada0fda6ull);
   EXPECT_EQ(h.flowed, 0x848f3e312eb427fdull);
 }

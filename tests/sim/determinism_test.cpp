@@ -16,6 +16,7 @@ std::uint64_t run_small_silo(int threads, int sort_every) {
   c.sort_every_rebuilds = sort_every;
   c.count = 300;
   c.settle_max_time_s = 0.15;
+  c.settle_extension = 0;  // the cap ends this short settle (the golden hash pins it so)
   Engine e(c);
   e.set_parallel_threshold(1);  // threads on even for this small scene
   settle(e);
