@@ -11,6 +11,7 @@ packages=(
   libosmesa6-dev libvtk9-dev libpng-dev fonts-dejavu-core ffmpeg   # headless rendering and movies
   libimgui-dev libglfw3-dev xvfb xauth                   # the GUI and its test under a virtual display
   lammps openmpi-bin jq python3                          # the reference peer and the scripts of bench/
+  python3-numpy python3-h5py                             # bench/lammps/record_spacetime.sh: LAMMPS spacetimes as HDF5
 )
 missing=()
 for p in "${packages[@]}"; do
