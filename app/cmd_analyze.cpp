@@ -1,11 +1,18 @@
 // silo analyze RUN.h5: the waves and the discharge again, from the stored datasets alone.
 // Any HDF5 file with /spacetime/vy [time x height], /spacetime/time and /spacetime/height will do;
-// /discharge adds the discharge rate, /scene the derived numbers.
+// /discharge adds the discharge rate. The tracker settings and the derived numbers come from the
+// file's /scene (silo's files) or, for a foreign file (e.g. a LAMMPS recording), from the built-in
+// default scene with --youngs-modulus-pa, --gravity-g, --diameter-m (and --outlet-width-m) over it;
+// the output says which values were assumed. Given for a silo file, the options win over its /scene
+// (and the output says so).
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "analysis/derived.h"
 #include "analysis/discharge.h"
@@ -13,26 +20,96 @@
 #include "analysis/wave_tracker.h"
 #include "app/commands.h"
 #include "app/sampling.h"
+#include "app/scene_file.h"
 #include "app/store/analysis_bridge.h"
 #include "app/store/store_reader.h"
 #include "app/store_output.h"
 
 namespace silo::app {
 
-int analyze_command(const GlobalOptions&, const std::string& file, bool json) {
+namespace {
+
+std::string number(double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+
+// The scene whose tracker settings and derived numbers apply to the file, and notes saying where its
+// values came from.
+Scene analysis_scene(const store::StoreReader& reader, const AnalyzeOptions& o, std::vector<std::string>& notes) {
+  struct Value {
+    double given;
+    const char* option;
+    const char* what;
+    const char* unit;
+    double sim::SimConfig::*field;
+  };
+  const Value values[] = {
+      {o.youngs_modulus_pa, "--youngs-modulus-pa", "E", " Pa", &sim::SimConfig::youngs_modulus_pa},
+      {o.gravity_g, "--gravity-g", "G", " g", &sim::SimConfig::gravity_g},
+      {o.diameter_m, "--diameter-m", "d", " m", &sim::SimConfig::diameter_m},
+  };
+  const auto attributes = reader.read_scene_attributes();
+  const bool has_scene = !attributes.empty() && reader.written_by_silo();
+  Scene scene = has_scene ? scene_from_attributes(attributes, o.file) : load_scene("");
+  std::string assumed;
+  if (std::isfinite(o.outlet_width_m)) {
+    if (has_scene && scene.sim.outlet_width_m != o.outlet_width_m)
+      notes.push_back("--outlet-width-m " + number(o.outlet_width_m) + " replaces the file's /scene value " +
+                      number(scene.sim.outlet_width_m) + " m");
+    scene.sim.outlet_width_m = o.outlet_width_m;
+  }
+  for (const Value& v : values) {
+    if (std::isfinite(v.given)) {
+      if (has_scene && scene.sim.*v.field != v.given)
+        notes.push_back(std::string(v.option) + " " + number(v.given) + " replaces the file's /scene value " +
+                        number(scene.sim.*v.field) + v.unit);
+      scene.sim.*v.field = v.given;
+    } else if (!has_scene) {
+      assumed += std::string(assumed.empty() ? "" : ", ") + v.what + " = " + number(scene.sim.*v.field) + v.unit + " (" +
+                 v.option + ")";
+    }
+  }
+  if (!has_scene) {
+    if (!assumed.empty())
+      notes.push_back("no /scene in the file: assumed the built-in default scene's " + assumed +
+                      "; give the options to use the values of the run that made it");
+    notes.push_back("no /scene in the file: taken from the built-in default scene: density " +
+                    number(scene.sim.density_kg_per_m3) + " kg/m^3" +
+                    (std::isfinite(o.outlet_width_m) ? std::string()
+                                                     : ", outlet width D = " + number(scene.sim.outlet_width_m) +
+                                                           " m (--outlet-width-m; derived numbers only)"));
+  }
+  return scene;
+}
+
+}  // namespace
+
+int analyze_command(const GlobalOptions&, const AnalyzeOptions& o) {
+  const std::string& file = o.file;
+  const bool json = o.json;
   store::StoreReader reader(file);  // StoreError names the file and what is missing
   store::SpacetimeData data = reader.read_spacetime();
   const std::string warning = data.warning;
   const analysis::SpacetimeField field = store::to_field(std::move(data));
-  // The run's tracker settings when the file says what scene it holds (silo's own files).
-  const auto attributes = reader.read_scene_attributes();
-  std::optional<Scene> scene;
-  if (!attributes.empty() && reader.written_by_silo()) scene = scene_from_attributes(attributes, file);
-  const analysis::WaveReport waves = analysis::analyze_spacetime(field, scene ? tracker_config(*scene) : analysis::TrackerConfig{});
+  // The real run's tracker settings, for the file's scene or the one the options describe.
+  std::vector<std::string> notes;
+  const Scene scene = analysis_scene(reader, o, notes);
+  const analysis::WaveReport waves = analysis::analyze_spacetime(field, tracker_config(scene));
   nlohmann::json j;
   j["file"] = file;
   j["spacetime"] = {{"columns", field.n_times()}, {"heights", field.n_heights()}};
   if (!warning.empty()) j["warning"] = warning;
+  if (!notes.empty()) j["notes"] = notes;
+  j["scene_values"] = {{"youngs_modulus_pa", scene.sim.youngs_modulus_pa},
+                       {"gravity_g", scene.sim.gravity_g},
+                       {"diameter_m", scene.sim.diameter_m},
+                       {"density_kg_per_m3", scene.sim.density_kg_per_m3},
+                       {"outlet_width_m", scene.sim.outlet_width_m},
+                       {"from", reader.written_by_silo() && !reader.read_scene_attributes().empty()
+                                    ? "the file's /scene"
+                                    : "the built-in default scene and the command line"}};
   j["waves"] = analysis::to_json(waves);
   const store::ExitRecords exits = reader.read_exits();
   analysis::RateFit rate;
@@ -41,7 +118,7 @@ int analyze_command(const GlobalOptions&, const std::string& file, bool json) {
     j["discharge"] = analysis::to_json(rate);
     j["particles_discharged"] = exits.time_s.size();
   }
-  if (scene) j["derived"] = analysis::to_json(analysis::derived(scene->sim));
+  j["derived"] = analysis::to_json(analysis::derived(scene.sim));
   if (json) {
     std::cout << j.dump(2) << std::endl;
     return 0;
@@ -54,6 +131,13 @@ int analyze_command(const GlobalOptions&, const std::string& file, bool json) {
   };
   std::printf("silo analyze %s: %zu columns x %zu heights\n", file.c_str(), field.n_times(), field.n_heights());
   if (!warning.empty()) std::printf("  warning: %s\n", warning.c_str());
+  for (const std::string& n : notes) std::printf("  note: %s\n", n.c_str());
+  {
+    const analysis::Derived d = analysis::derived(scene.sim);
+    std::printf("  scene:       E = %.6g Pa, G = %.6g g, d = %.6g m: c0 = %.6g m/s, Gamma = %.4g, v_G = %.4g m/s\n",
+                scene.sim.youngs_modulus_pa, scene.sim.gravity_g, scene.sim.diameter_m, d.c0_m_per_s, d.gamma,
+                d.grain_speed_m_per_s);
+  }
   std::printf("  fronts:      %d\n", waves.n_fronts);
   std::printf("  speed:       %s (slant stack %s; lag %s; %s)\n", m(waves.speed_m_per_s, "m/s").c_str(),
               m(waves.slant_stack_speed_m_per_s, "m/s").c_str(), m(waves.lag_speed_m_per_s, "m/s").c_str(),

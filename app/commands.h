@@ -1,5 +1,6 @@
 // The silo subcommands. Each returns the process exit code; main.cpp parses the options.
 #pragma once
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -37,10 +38,21 @@ struct AccuracyOptions {
   bool json = false;                   // --json
 };
 
+struct AnalyzeOptions {
+  std::string file;                    // RUN.h5 (or any HDF5 file with /spacetime)
+  bool json = false;                   // --json
+  // The scene values of a file without /scene (e.g. a LAMMPS recording); NaN = not given. Given for a
+  // silo file, they win over its /scene.
+  double gravity_g = std::numeric_limits<double>::quiet_NaN();          // --gravity-g (alias --G)
+  double youngs_modulus_pa = std::numeric_limits<double>::quiet_NaN();  // --youngs-modulus-pa (alias --E)
+  double diameter_m = std::numeric_limits<double>::quiet_NaN();         // --diameter-m
+  double outlet_width_m = std::numeric_limits<double>::quiet_NaN();     // --outlet-width-m (alias --D)
+};
+
 int run_command(const GlobalOptions& g, const RunOptions& o);
 int bench_command(const GlobalOptions& g, const BenchOptions& o);
 int accuracy_command(const GlobalOptions& g, const AccuracyOptions& o);
-int analyze_command(const GlobalOptions& g, const std::string& file, bool json);
+int analyze_command(const GlobalOptions& g, const AnalyzeOptions& o);
 int render_command(const GlobalOptions& g, const std::string& file, const std::string& out);
 int gui_command(const GlobalOptions& g, const std::string& scene, const std::vector<std::string>& sets,
                 const std::string& script = "");

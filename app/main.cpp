@@ -56,10 +56,18 @@ int main(int argc, char** argv) {
   acc_cmd->add_flag("-q,--quiet", g.quiet, "no progress output");
 
   std::string file, out_dir = "runs/render";
-  bool json = false;
+  AnalyzeOptions an;
   auto* analyze_cmd = cli.add_subcommand("analyze", "recompute waves and discharge from a stored run (HDF5)");
-  analyze_cmd->add_option("file", file, "RUN.h5 (any HDF5 file with /spacetime/vy, /spacetime/time, /spacetime/height)")->required();
-  analyze_cmd->add_flag("--json", json, "print JSON");
+  analyze_cmd->add_option("file", an.file, "RUN.h5 (any HDF5 file with /spacetime/vy, /spacetime/time, /spacetime/height)")->required();
+  analyze_cmd->add_flag("--json", an.json, "print JSON");
+  analyze_cmd->add_option("--gravity-g,--G", an.gravity_g,
+                          "gravity in g = 9.8 m/s^2 of a file without /scene (e.g. a LAMMPS recording); default: the built-in scene's")
+      ->check(CLI::PositiveNumber);
+  analyze_cmd->add_option("--youngs-modulus-pa,--E", an.youngs_modulus_pa, "Young's modulus, Pa, of a file without /scene")
+      ->check(CLI::PositiveNumber);
+  analyze_cmd->add_option("--diameter-m", an.diameter_m, "particle diameter, m, of a file without /scene")->check(CLI::PositiveNumber);
+  analyze_cmd->add_option("--outlet-width-m,--D", an.outlet_width_m, "outlet width, m, of a file without /scene (derived numbers only)")
+      ->check(CLI::PositiveNumber);
 
   auto* render_cmd = cli.add_subcommand("render", "draw the frames of a stored run again, without simulating");
   render_cmd->add_option("file", file, "RUN.h5")->required();
@@ -85,7 +93,7 @@ int main(int argc, char** argv) {
     }
     if (bench_cmd->parsed()) return bench_command(g, bench);
     if (acc_cmd->parsed()) return accuracy_command(g, acc);
-    if (analyze_cmd->parsed()) return analyze_command(g, file, json);
+    if (analyze_cmd->parsed()) return analyze_command(g, an);
     if (render_cmd->parsed()) return render_command(g, file, out_dir);
     if (gui_cmd->parsed()) return gui_command(g, gui_scene, gui_sets, gui_script);
   } catch (const std::exception& e) {
