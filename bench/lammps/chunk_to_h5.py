@@ -5,11 +5,12 @@ spacetime file that `silo analyze` reads: /spacetime/vy [time x height] (NaN = e
 was not made by silo; the root attributes say what made it.
 
   /usr/bin/python3 bench/lammps/chunk_to_h5.py CHUNK OUT.h5 --dt 1e-4 [--every 1] [--float64]
-        [--attr key=value]...
+        [--attr key=value]... [--attrs-from EARLIER.h5]
 
 Needs Debian's python3-numpy and python3-h5py (scripts/install-deps.sh). --every K keeps every K-th
 sample (time decimation, recorded in the attribute `decimation`). Values given with --attr are stored
-as float64 when they parse as numbers, else as strings.
+as float64 when they parse as numbers, else as strings. --attrs-from copies the root attributes of an
+earlier conversion of the same recording (e.g. to decimate a kept chunk file again: --every 2).
 """
 import argparse
 import sys
@@ -59,6 +60,7 @@ def main():
     ap.add_argument("--every", type=int, default=1, help="keep every K-th sample")
     ap.add_argument("--float64", action="store_true", help="store vy as float64 (default float32)")
     ap.add_argument("--attr", action="append", default=[], help="root attribute key=value")
+    ap.add_argument("--attrs-from", help="copy the root attributes of this HDF5 file first")
     a = ap.parse_args()
 
     steps, centres, count, vy = read_chunks(a.chunk)
@@ -79,6 +81,10 @@ def main():
         d.attrs["origin"] = "the opening of the outlet"
         d = g.create_dataset("height", data=centres)
         d.attrs["units"] = "m"
+        if a.attrs_from:
+            with h5py.File(a.attrs_from, "r") as src:
+                for k, v in src.attrs.items():
+                    f.attrs[k] = v
         for kv in a.attr:
             k, _, v = kv.partition("=")
             f.attrs[k.strip()] = parse_value(v.strip())

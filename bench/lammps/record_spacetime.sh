@@ -3,7 +3,7 @@
 # `silo analyze` reads (docs/bench.md, "LAMMPS spacetimes").
 #
 #   bench/lammps/record_spacetime.sh E DRAIN_S OUT.h5 [--scene assets/scenes/paper.toml] [--silo PATH]
-#                                    [--np 2] [--every 1] [--data FILE.data] [--keep DIR]
+#                                    [--np 2] [--every 1] [--data FILE.data] [--keep DIR] [--max-wall S]
 #
 # 1. silo's settled packing of the scene at that E: silo bench SCENE --set E=E --steps 1 --warmup 0
 #    --export-lammps FILE (settles or loads silo's cached packing; the plug removed, velocities kept);
@@ -16,6 +16,8 @@
 #    NaN = empty bin, no /scene; root attributes: LAMMPS version, E, G, d, D, density, dt, ...
 #    --every K keeps every K-th sample (said in the attribute `decimation`).
 # Prints the LAMMPS wall time; --keep DIR keeps the data file, LAMMPS log and chunk file there.
+# --max-wall S stops the drain after S s of LAMMPS wall time (fix halt): the file then holds the drain
+# that was reached, and its attributes drain_time_s (reached) and requested_drain_time_s say so.
 set -euo pipefail
 
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -24,7 +26,7 @@ usage() { sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; exit "${1:-0}"; }
 [[ $# -ge 1 && ( "$1" == -h || "$1" == --help ) ]] && usage 0
 [[ $# -ge 3 ]] || usage 1
 E="$1"; T="$2"; out="$3"; shift 3
-scene="$root/assets/scenes/paper.toml"; silo=""; np=2; every=1; data=""; keep=""
+scene="$root/assets/scenes/paper.toml"; silo=""; np=2; every=1; data=""; keep=""; max_wall=0
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --scene) scene="$2"; shift 2 ;;
@@ -33,6 +35,7 @@ while [[ $# -gt 0 ]]; do
     --every) every="$2"; shift 2 ;;
     --data) data="$2"; shift 2 ;;
     --keep) keep="$2"; shift 2 ;;
+    --max-wall) max_wall="$2"; shift 2 ;;
     -h|--help) usage 0 ;;
     *) echo "unknown option $1" >&2; usage 1 ;;
   esac
@@ -82,15 +85,19 @@ log="$work/lammps.log"; chunk="$work/vy.chunk"
 t0=$(date +%s.%N)
 mpirun --allow-run-as-root -np "$np" lmp -in "$here/spacetime.in" -log "$log" -screen none -var dir "$here" \
   -var data "$data" -var T "$T" -var E "$E" -var G "$G" -var D "$D" -var W "$W" -var H "$H" -var depth "$depth" \
-  -var dt "$dt" -var bin "$bin" -var sample "$sample" -var out "$chunk" \
+  -var dt "$dt" -var bin "$bin" -var sample "$sample" -var out "$chunk" -var max_wall "$max_wall" \
   || { echo "LAMMPS failed:" >&2; tail -20 "$log" >&2; exit 1; }
 t1=$(date +%s.%N)
 wall=$(/usr/bin/python3 -c "print(f'{$t1 - $t0:.1f}')")
 version="$(sed -n 's/^LAMMPS (\(.*\))$/\1/p' "$log" | head -1)"
 cpu="$(sed -n 's/^\([0-9.]*\)% CPU use with.*/\1/p' "$log" | tail -1)"
 exited="$(sed -n 's/^SPACETIME end exited = \([0-9]*\).*/\1/p' "$log")"
+reached="$(sed -n 's/^SPACETIME end exited = [0-9]* t = \([0-9.eE+-]*\) s.*/\1/p' "$log")"
+reached="$(/usr/bin/python3 -c "print(f'{float(\"${reached:-$T}\"):.4g}')")"
+[[ "$reached" != "$(/usr/bin/python3 -c "print(f'{float($T):.4g}')")" ]] \
+  && echo "record_spacetime: stopped by --max-wall $max_wall s at t = $reached s of the $T s asked" >&2
 n0="$(sed -n 's/^SPACETIME start N0 = \([0-9]*\).*/\1/p' "$log")"
-echo "record_spacetime: LAMMPS $version, $T s of drain in $wall s wall (${cpu:-?}% CPU, $np ranks), $exited of $n0 particles left" >&2
+echo "record_spacetime: LAMMPS $version, $reached s of drain in $wall s wall (${cpu:-?}% CPU, $np ranks), $exited of $n0 particles left" >&2
 
 /usr/bin/python3 "$here/chunk_to_h5.py" "$chunk" "$out" --dt "$dt" --every "$every" \
   --attr "made_by=LAMMPS (${version}), bench/lammps/record_spacetime.sh + spacetime.in" \
@@ -98,7 +105,7 @@ echo "record_spacetime: LAMMPS $version, $T s of drain in $wall s wall (${cpu:-?
   --attr "gravity_m_per_s2=$(/usr/bin/python3 -c "print($G*9.8)")" --attr "diameter_m=$d" --attr "outlet_width_m=$D" \
   --attr "density_kg_per_m3=$rho" --attr "poisson_ratio=0.2857142857142857" --attr "restitution=0.66" --attr "friction=0.5" \
   --attr "width_m=$W" --attr "height_m=$H" --attr "depth_m=$depth" --attr "particles=$n0" --attr "dt_s=$dt" \
-  --attr "bin_height_m=$bin" --attr "recorded_sample_interval_s=$sample" --attr "drain_time_s=$T" \
+  --attr "bin_height_m=$bin" --attr "recorded_sample_interval_s=$sample" --attr "drain_time_s=$reached" --attr "requested_drain_time_s=$T" \
   --attr "particles_discharged=$exited" --attr "scene=$(basename "$scene")" --attr "packing=$packing" \
   --attr "lammps_wall_s=$wall" --attr "lammps_ranks=$np" \
   --attr "sampling=fix ave/chunk Nrepeat 1 of vy, compute chunk/atom bin/1d y 0 ${bin} bound y 0 ${H} discard yes"
