@@ -78,3 +78,13 @@ if(TARGET silo)
   add_dependencies(test_app_waves_e2e silo)
   gtest_discover_tests(test_app_waves_e2e PROPERTIES LABELS "app;e2e" ENVIRONMENT "OMP_WAIT_POLICY=passive;DISPLAY=" DISCOVERY_TIMEOUT 30)
 endif()
+
+# silo analyze on a LAMMPS-recorded spacetime (tests/data/lammps/, no /scene): the scene options and
+# the derived numbers (a few seconds; skipped when the recording is not in the tree).
+if(TARGET silo)
+  add_executable(test_app_lammps_spacetime lammps_spacetime_test.cpp)
+  target_link_libraries(test_app_lammps_spacetime PRIVATE silo_analysis GTest::gtest_main)  # for nlohmann-json
+  target_compile_definitions(test_app_lammps_spacetime PRIVATE SILO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SILO_BINARY="$<TARGET_FILE:silo>")
+  add_dependencies(test_app_lammps_spacetime silo)
+  gtest_discover_tests(test_app_lammps_spacetime PROPERTIES LABELS app ENVIRONMENT "OMP_WAIT_POLICY=passive;DISPLAY=" DISCOVERY_TIMEOUT 30)
+endif()
