@@ -56,3 +56,33 @@ TEST(LammpsSpacetime, AliasesAndAssumedDefaultsAreSaid) {
 }
 
 }  // namespace
+
+namespace {
+// On a field silo did not make: no front that cannot exist, and no speed the estimators do not share.
+void expect_only_possible_fronts(const nlohmann::json& w, double c0, double outlet_m) {
+  for (const auto& f : w["fronts"]) {
+    const double c = f["speed_m_per_s"].get<double>(), t = f["birth_time_s"].get<double>(), h = f["birth_height_m"].get<double>();
+    EXPECT_GT(c, 0.0);
+    EXPECT_LE(c, 1.2 * c0) << f.dump();
+    EXPECT_LE(h, outlet_m + 1.2 * c0 * t + 1e-9) << "born beyond the outlet's reach: " << f.dump();
+  }
+  if (w["speed_resolved"].get<bool>()) {
+    EXPECT_TRUE(w["estimators_agree"].get<bool>());
+    EXPECT_LT(w["speed_m_per_s"].get<double>(), c0);
+  } else {
+    EXPECT_FALSE(w["speed_unresolved_reason"].get<std::string>().empty());
+  }
+}
+}  // namespace
+
+TEST(LammpsSpacetime, NoFrontThatCannotExist) {
+  // The LAMMPS-recorded paper scene at E = 1e5 (3 s): every front of both kinds rises at 0 < c ≤ 1.2 c0
+  // from inside the outlet's reach D + 1.2 c0 t, and a speed is given only where the two estimators
+  // agree (on this record neither kind resolves one: the field shows no clean train of traces by eye
+  // either, docs/analysis.md).
+  if (!std::filesystem::exists(kFile)) GTEST_SKIP() << kFile << " is not in the tree";
+  const nlohmann::json j = analyze_json("--E 1e5 --G 1 --D 15");
+  const double c0 = std::sqrt(1e5);
+  expect_only_possible_fronts(j["waves"], c0, 15.0);
+  expect_only_possible_fronts(j["waves_static"], c0, 15.0);
+}
