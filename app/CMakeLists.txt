@@ -30,6 +30,7 @@ add_library(silo_app STATIC
   packing_cache.cpp
   progress.cpp
   render_output.cpp
+  replicas.cpp
   run/consumer_thread.cpp
   run/drain_schedule.cpp
   run/in_situ_run.cpp

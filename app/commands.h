@@ -16,6 +16,8 @@ struct RunOptions {
   std::string out = "runs/latest";     // --out DIR
   bool no_render = false;              // --no-render
   std::string resume;                  // --resume RUN.h5
+  int replicas = 1;                    // --replicas N (N >= 2: app/replicas.h)
+  bool render_replicas = false;        // --render-replicas: frames and movie for every replica, not only replica 0
 };
 
 struct BenchOptions {

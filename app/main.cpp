@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/replicas.h"
 #include "app/scene_file.h"
 #include "app/scene_keys.h"
 
@@ -29,6 +30,11 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--out", run.out, "output folder (summary.json, run.h5, frames/, movie.mp4)")->capture_default_str();
   run_cmd->add_flag("--no-render", run.no_render, "no PNG frames or movie");
   run_cmd->add_option("--resume", run.resume, "continue from the checkpoint in RUN.h5");
+  run_cmd->add_option("--replicas", run.replicas,
+                      "run N replicas (protocol.seed = seed + k) into OUT/replica_K/ and report mean, spread and chi2 of the"
+                      " headline numbers in OUT/replicas.json")
+      ->check(CLI::PositiveNumber);
+  run_cmd->add_flag("--render-replicas", run.render_replicas, "with --replicas: frames and movie for every replica (default: replica 0 only)");
   run_cmd->add_flag("--list-keys", list_keys, "list every scene key with its default and exit");
   run_cmd->add_flag("-q,--quiet", g.quiet, "no progress output");
 
@@ -81,6 +87,7 @@ int main(int argc, char** argv) {
                   << scene_to_toml(load_scene("")) << std::endl;
         return 0;
       }
+      if (run.replicas >= 2) return replicas_command(g, run);
       return run_command(g, run);
     }
     if (bench_cmd->parsed()) return bench_command(g, bench);

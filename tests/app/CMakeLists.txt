@@ -44,7 +44,7 @@ endif()
 # the silo binary on a tiny scene (tests/app/scenes/tiny.toml, a few seconds each).
 if(TARGET silo)
   add_executable(test_app_cli scene_file_test.cpp cli_test.cpp cli_files_test.cpp accuracy_cli_test.cpp
-                 golden_hash_test.cpp golden_run_test.cpp
+                 golden_hash_test.cpp golden_run_test.cpp replicas_cli_test.cpp
                  ${PROJECT_SOURCE_DIR}/tests/render/image_compare.cpp)
   target_include_directories(test_app_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests/render)
   target_link_libraries(test_app_cli PRIVATE silo_app HDF5::HDF5 GTest::gtest_main)
@@ -68,6 +68,10 @@ if(TARGET silo_app)
   add_executable(test_app_accuracy accuracy_test.cpp)
   target_link_libraries(test_app_accuracy PRIVATE silo_app GTest::gtest_main)
   gtest_discover_tests(test_app_accuracy PROPERTIES LABELS app DISCOVERY_TIMEOUT 30)
+  # The replica statistics (app/replicas.h) on hand-computed numbers.
+  add_executable(test_app_replicas replicas_stats_test.cpp)
+  target_link_libraries(test_app_replicas PRIVATE silo_app GTest::gtest_main)
+  gtest_discover_tests(test_app_replicas PROPERTIES LABELS app DISCOVERY_TIMEOUT 30)
 endif()
 
 # Issue 3 end to end (analysis lead's): a small real run whose fronts and two speed estimators are checked
