@@ -3,9 +3,15 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <set>
+#include <thread>
 
 #include "cli_support.h"
 
@@ -101,6 +107,39 @@ TEST(ReplicasCli, ThreeReplicasAndTheirAggregate) {
   EXPECT_EQ(d["dof"], 2);
   EXPECT_EQ(d["errors_cover_scatter"].get<bool>(), d["p_value"].get<double>() >= 0.05);
   EXPECT_TRUE(q["bulk_volume_fraction"]["chi2"].is_null());  // φ carries no single-run error
+}
+
+// Ctrl-C during a replica stops it cleanly (its own summary says so), starts no other, and
+// replicas.json says the set was interrupted and what completed.
+TEST(ReplicasCli, InterruptStopsTheSetCleanly) {
+  const std::string out = fresh_dir("cli-replicas-sigint");
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const std::string cache = ::testing::TempDir() + "/silo-cli-cache";
+    setenv("SILO_CACHE_DIR", cache.c_str(), 1);
+    freopen("/dev/null", "w", stdout);
+    freopen("/dev/null", "w", stderr);
+    execl(SILO_BINARY, SILO_BINARY, "run", tiny().c_str(), "--replicas", "3", "--no-render", "--out", out.c_str(), "--set",
+          "drain=60", nullptr);
+    _exit(127);
+  }
+  const std::string partial = out + "/replica_0/run.h5.partial";
+  for (int k = 0; k < 600 && !fs::exists(partial); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_EQ(read_json(out + "/replica_0/summary.json")["status"], "interrupted");
+  EXPECT_FALSE(fs::exists(out + "/replica_1"));
+  const nlohmann::json a = read_json(out + "/replicas.json");
+  EXPECT_EQ(a["status"], "interrupted");
+  EXPECT_EQ(a["replicas_completed"], 0);
+  ASSERT_EQ(a["runs"].size(), 1u);
+  EXPECT_EQ(a["runs"][0]["status"], "interrupted");
+  EXPECT_EQ(a["quantities"]["discharge_rate_per_s"]["n_resolved"], 0);
 }
 
 TEST(ReplicasCli, RefusesResume) {
