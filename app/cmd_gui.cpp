@@ -16,11 +16,13 @@
 #include <string>
 #include <thread>
 
+#include "analysis/discharge.h"
 #include "analysis/wave_tracker.h"
 #include "app/commands.h"
 #include "app/packing_cache.h"
 #include "app/render_output.h"
 #include "app/run/in_situ_run.h"
+#include "app/run_consumer.h"
 #include "app/sampling.h"
 #include "app/scene_file.h"
 #include "app/spacetime_history.h"
@@ -43,21 +45,24 @@ struct Commands {
 
   struct Taken {
     bool quit, running, step_once;
+    double opened_at_s;  // the time the outlet was opened by this call, NaN if it was not
   };
   // Applies the queued live changes to the engine (open the outlet, set gravity or modulus) and
   // takes what the simulation thread does next.
   Taken apply(sim::Engine& e, std::string* message) {
     std::lock_guard lock(m);
-    if (quit) return {true, false, false};
+    if (quit) return {true, false, false, NAN};
+    double opened_at = NAN;
     if (open_outlet && !e.outlet_open()) {
       e.open_outlet();
+      opened_at = e.time_s();
       *message = "outlet opened at t = " + std::to_string(e.time_s()) + " s";
     }
     open_outlet = false;
     if (std::isfinite(gravity_g)) e.set_gravity_g(gravity_g);
     if (std::isfinite(modulus_pa)) e.set_youngs_modulus(modulus_pa);
     gravity_g = modulus_pa = NAN;
-    const Taken t{false, running, step_once};
+    const Taken t{false, running, step_once, opened_at};
     step_once = false;
     return t;
   }
@@ -67,6 +72,29 @@ struct LiveFrame {
   render::FrameInput input;
   gui::GuiReadout readout;
 };
+
+// The same live numbers as silo run: the trackers' report and the discharge fit into the readout, each
+// "unresolved (reason)" until it can be measured.
+void set_measured(const analysis::Measured& m, double* value, double* error, std::string* reason) {
+  *value = m.resolved ? m.value : NAN;
+  *error = m.resolved ? m.error : NAN;
+  *reason = m.resolved ? "" : m.reason;
+}
+
+void fill_wave_readout(const analysis::RunWaves& w, const analysis::RateFit& d, gui::GuiReadout* r) {
+  set_measured(w.flow.speed_m_per_s, &r->wave_speed_m_per_s, &r->wave_speed_err_m_per_s, &r->wave_speed_reason);
+  set_measured(w.flow.frequency_hz, &r->frequency_hz, &r->frequency_err_hz, &r->frequency_reason);
+  set_measured(w.flow.wavelength_m, &r->wavelength_m, &r->wavelength_err_m, &r->wavelength_reason);
+  r->fronts = w.flow.n_fronts;
+  r->fronts_live = 0;
+  for (const auto& f : w.flow.fronts) r->fronts_live += f.live ? 1 : 0;
+  set_measured(w.static_front.speed_m_per_s, &r->static_speed_m_per_s, &r->static_speed_err_m_per_s,
+               &r->static_speed_reason);
+  r->static_fronts = w.static_front.n_fronts;
+  r->discharge_rate_per_s = d.valid ? d.rate_per_s : NAN;
+  r->discharge_rate_err_per_s = d.valid ? d.rate_err_per_s : NAN;
+  r->discharge_reason = d.valid ? "" : d.reason;
+}
 
 // The frame the window shows: the particles (in a zoom window of 1/zoom of the filled height,
 // centred at zoom_centre of it, when zoom > 1), the live spacetime panel, and the labels with the
@@ -130,6 +158,15 @@ void run_script(gui::GuiWindow& window, gui::GuiControls& c, const std::string& 
   const gui::GuiReadout r = readout();
   std::printf("silo gui: t = %.3f s, outlet %s, discharged %lld, particles %lld\n", r.time_s, r.outlet_open ? "open" : "closed",
               static_cast<long long>(r.discharged), static_cast<long long>(r.particles));
+  std::printf("silo gui: discharge rate %s\n",
+              gui::measured_text(r.discharge_rate_per_s, r.discharge_rate_err_per_s, "/s", r.discharge_reason).c_str());
+  std::printf("silo gui: flow waves: %d fronts (%d live); speed %s; frequency %s; wavelength %s\n", r.fronts, r.fronts_live,
+              gui::measured_text(r.wave_speed_m_per_s, r.wave_speed_err_m_per_s, "m/s", r.wave_speed_reason).c_str(),
+              gui::measured_text(r.frequency_hz, r.frequency_err_hz, "Hz", r.frequency_reason).c_str(),
+              gui::measured_text(r.wavelength_m, r.wavelength_err_m, "m", r.wavelength_reason).c_str());
+  std::printf("silo gui: static front: %d fronts; speed %s\n", r.static_fronts,
+              gui::measured_text(r.static_speed_m_per_s, r.static_speed_err_m_per_s, "m/s", r.static_speed_reason).c_str());
+  std::fflush(stdout);
   window.request_close();
   window.frame();
 }
@@ -168,14 +205,25 @@ int gui_command(const GlobalOptions& g, const std::string& scene_path, const std
 
   // Simulation thread.
   std::thread sim_thread([&] {
-    analysis::WaveTracker tracker(run.heights_m(), tracker_config(scene));
+    // The trackers and exit times of silo run (a RunConsumer without sinks), from the opening on: silo
+    // run's clock starts at the opening, the GUI's at the settled packing, so they are told when it was.
+    std::unique_ptr<RunConsumer> waves;
+    double t_open = NAN;
+    std::int64_t columns_seen = 0, columns_reported = -1;
     SpacetimeHistory history(run.heights_m(), 2048);
     run.add_feed([&](Frame f) {
-      for (const auto& c : f.columns) {
-        tracker.add_column(c);
-        history.add(c);
+      for (const auto& c : f.columns) history.add(c);
+      if (waves) {
+        waves->consume(f);
+        columns_seen += static_cast<std::int64_t>(f.columns.size());
       }
     });
+    // The report (both trackers' global estimators) costs more as the record grows: it is taken again
+    // when new columns came in and the last one took at most a fifth of the wall time since.
+    analysis::RunWaves report;
+    analysis::RateFit discharge;
+    double report_cost_s = 0;
+    auto last_report = std::chrono::steady_clock::now();
     // Steps per drawn frame: 0.02 s, in whole sample chunks.
     const int chunk = run.schedule().sample_every;
     const std::int64_t frame_steps = (std::max(chunk, static_cast<int>(std::lround(0.02 / scene.sim.dt_s))) + chunk - 1) / chunk * chunk;
@@ -187,6 +235,12 @@ int gui_command(const GlobalOptions& g, const std::string& scene_path, const std
         const Commands::Taken next = cmd.apply(e, &message);
         if (next.quit) break;
         const bool running = next.running, step_once = next.step_once;
+        if (std::isfinite(next.opened_at_s) && !waves) {
+          Scene live = scene;
+          live.sim = e.config();
+          t_open = next.opened_at_s;
+          waves = std::make_unique<RunConsumer>(live, run.heights_m(), t_open);
+        }
         if (!running && !step_once) {
           std::this_thread::sleep_for(std::chrono::milliseconds(10));
         } else {
@@ -200,9 +254,20 @@ int gui_command(const GlobalOptions& g, const std::string& scene_path, const std
         last = now;
         LiveFrame f;
         f.input = live_frame_input(e, scene, history, vy_range.load(), zoom.load(), zoom_centre.load());
-        const std::vector<analysis::LiveFront> live = tracker.live_fronts();
-        for (const auto& lf : live) f.input.fronts.push_back(render::to_front_mark(lf));
         auto& r = f.readout;
+        if (waves) {
+          const double since = std::chrono::duration<double>(now - last_report).count();
+          if (columns_seen != columns_reported && (since >= 5 * report_cost_s || step_once)) {
+            const auto t0 = std::chrono::steady_clock::now();
+            report = waves->trackers().report();
+            discharge = analysis::fit_discharge(waves->exit_times_s(), t_open);
+            last_report = std::chrono::steady_clock::now();
+            report_cost_s = std::chrono::duration<double>(last_report - t0).count();
+            columns_reported = columns_seen;
+          }
+          mark_waves(report, &f.input);
+          fill_wave_readout(report, discharge, &r);
+        }
         r.time_s = e.time_s();
         r.step = e.step_count();
         r.particles = static_cast<std::int64_t>(e.particle_count());
@@ -211,7 +276,6 @@ int gui_command(const GlobalOptions& g, const std::string& scene_path, const std
         r.outlet_open = e.outlet_open();
         r.phase = e.outlet_open() ? "draining" : "settled, plug in";
         r.particle_steps_per_s = rate;
-        r.fronts = static_cast<int>(live.size());
         r.message = message;
         frames.push(std::move(f));
       }

@@ -40,15 +40,16 @@ RenderOutput::RenderOutput(const Scene& scene, OutputDir& out, std::vector<doubl
   sink_ = std::make_unique<render::RunRenderSink>(out.path(), render_options(scene));
 }
 
-namespace {
-// Every front of both reports as drawn: the flow waves' fronts tagged "F", the static front's "S"
-// (the ids of summary.json's "waves" and "waves_static").
 std::vector<render::FrontMark> front_marks(const analysis::RunWaves& w) {
   std::vector<render::FrontMark> marks = render::to_front_marks(w.flow, "F");
   for (const render::FrontMark& m : render::to_front_marks(w.static_front, "S")) marks.push_back(m);
   return marks;
 }
-}  // namespace
+
+void mark_waves(const analysis::RunWaves& now, render::FrameInput* in) {
+  render::set_wave_labels(now, &in->labels);
+  in->fronts = front_marks(now);
+}
 
 void RenderOutput::consume(const Frame& f, const WaveTrackers& trackers) {
   for (const auto& c : f.columns) history_.add(c);
@@ -67,9 +68,7 @@ void RenderOutput::consume(const Frame& f, const WaveTrackers& trackers) {
   in.labels = scene_labels(scene_);
   // The tracker's state now: the running estimates with their errors (what summary.json will say at
   // the last frame), the live fronts and the finished ones.
-  const analysis::RunWaves now = trackers.report();
-  render::set_wave_labels(now, &in.labels);
-  in.fronts = front_marks(now);
+  mark_waves(trackers.report(), &in);
   sink_->add_frame(std::move(in));
 }
 

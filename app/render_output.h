@@ -15,6 +15,14 @@ render::RenderOptions render_options(const Scene& scene);
 double vy_range_m_per_s(const Scene& scene);
 render::FrameLabels scene_labels(const Scene& scene);
 
+// Every front of both reports as drawn: the flow waves' fronts tagged "F", the static front's "S"
+// (the ids of summary.json's "waves" and "waves_static").
+std::vector<render::FrontMark> front_marks(const analysis::RunWaves& w);
+// The trackers' state at a frame as every frame shows it (silo run's PNGs and movie, silo gui's window):
+// the running estimates with their errors in the header, the live and the finished fronts of both kinds.
+// `now` is WaveTrackers::report() at that frame.
+void mark_waves(const analysis::RunWaves& now, render::FrameInput* in);
+
 class RenderOutput : public FrameSink {
  public:
   RenderOutput(const Scene& scene, OutputDir& out, std::vector<double> heights_m);

@@ -4,8 +4,9 @@
 
 namespace silo::app {
 
-RunConsumer::RunConsumer(const Scene& scene, std::vector<double> heights_m)
-    : flow_(heights_m, flow_wave_config(scene)), static_front_(std::move(heights_m), static_front_config(scene)) {}
+RunConsumer::RunConsumer(const Scene& scene, std::vector<double> heights_m, double opening_time_s)
+    : flow_(heights_m, flow_wave_config(scene, opening_time_s)),
+      static_front_(std::move(heights_m), static_front_config(scene, opening_time_s)) {}
 
 void RunConsumer::add_columns(const Frame& f) {
   for (const auto& c : f.columns) {

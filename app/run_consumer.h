@@ -30,7 +30,8 @@ class FrameSink {  // a store or a renderer
 
 class RunConsumer {
  public:
-  RunConsumer(const Scene& scene, std::vector<double> heights_m);
+  // opening_time_s: when the outlet was opened on the frames' clock (0 for silo run; the GUI's later).
+  RunConsumer(const Scene& scene, std::vector<double> heights_m, double opening_time_s = 0);
   void add_sink(std::unique_ptr<FrameSink> sink) { sinks_.push_back(std::move(sink)); }
   void consume(const Frame& f);
   void replay(const Frame& f);         // a resumed run's earlier columns and exits: trackers and history only

@@ -23,11 +23,19 @@ inline int sample_every_steps(const Scene& s) {
 
 // The wave analyses of a real run (analysis/run_wave_config.h): the flow waves (the paper's c, f, λ)
 // and the opening front with the static-packing traces above the flowing zone.
-inline analysis::WaveScales wave_scales(const Scene& s) {
-  return analysis::wave_scales(analysis::derived(s.sim), s.sim.outlet_width_m);
+// opening_time_s: when the plug was removed, on the run's clock (0 for `silo run`, whose clock starts
+// at the opening; the GUI's clock runs from the settled packing).
+inline analysis::WaveScales wave_scales(const Scene& s, double opening_time_s = 0) {
+  analysis::WaveScales w = analysis::wave_scales(analysis::derived(s.sim), s.sim.outlet_width_m);
+  w.opening_time_s = opening_time_s;
+  return w;
 }
-inline analysis::TrackerConfig flow_wave_config(const Scene& s) { return analysis::flow_wave_config(wave_scales(s)); }
-inline analysis::TrackerConfig static_front_config(const Scene& s) { return analysis::static_front_config(wave_scales(s)); }
+inline analysis::TrackerConfig flow_wave_config(const Scene& s, double opening_time_s = 0) {
+  return analysis::flow_wave_config(wave_scales(s, opening_time_s));
+}
+inline analysis::TrackerConfig static_front_config(const Scene& s, double opening_time_s = 0) {
+  return analysis::static_front_config(wave_scales(s, opening_time_s));
+}
 // The run's headline waves (the GUI's tracker, silo accuracy): the flow waves.
 inline analysis::TrackerConfig tracker_config(const Scene& s) { return flow_wave_config(s); }
 

@@ -3,6 +3,7 @@
 // The app fills the callbacks; an unset callback hides or disables its control.
 #pragma once
 #include <cmath>
+#include <cstdio>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -24,16 +25,42 @@ struct GuiReadout {
   bool outlet_open = false;               ///< plug removed
   std::string phase;                      ///< e.g. "settling", "draining"
   double particle_steps_per_s = kNaN;     ///< engine throughput
-  double wave_speed_m_per_s = kNaN;       ///< tracker: global front speed (NaN = unresolved)
+  // The same live numbers as `silo run` (its trackers, its discharge fit), each NaN with a reason until
+  // it can be measured. The flow waves (the paper's c, f, λ):
+  double wave_speed_m_per_s = kNaN;       ///< flow-wave speed (NaN = unresolved)
   double wave_speed_err_m_per_s = kNaN;
-  double frequency_hz = kNaN;             ///< tracker: front frequency
+  std::string wave_speed_reason = "outlet not open";
+  double frequency_hz = kNaN;             ///< flow-wave frequency
   double frequency_err_hz = kNaN;
-  double wavelength_m = kNaN;             ///< tracker: wavelength
+  std::string frequency_reason = "outlet not open";
+  double wavelength_m = kNaN;             ///< flow-wave wavelength
   double wavelength_err_m = kNaN;
-  int fronts = 0;                         ///< confirmed fronts so far
+  std::string wavelength_reason = "outlet not open";
+  int fronts = 0;                         ///< confirmed flow-wave fronts so far
+  int fronts_live = 0;                    ///< of which still live
+  // The opening front and the static-packing traces:
+  double static_speed_m_per_s = kNaN;     ///< static-front speed
+  double static_speed_err_m_per_s = kNaN;
+  std::string static_speed_reason = "outlet not open";
+  int static_fronts = 0;                  ///< confirmed static fronts so far
+  // The discharge (analysis::fit_discharge on the exit times, from the opening):
   double discharge_rate_per_s = kNaN;     ///< particles per second through the outlet
+  double discharge_rate_err_per_s = kNaN;
+  std::string discharge_reason = "outlet not open";
   std::string message;                    ///< one status line from the app (errors, notes)
 };
+
+/// "v +/- e unit", "v unit" without an error, or "unresolved (reason)": how the window (and the scripted
+/// run's report line) shows a readout number.
+inline std::string measured_text(double value, double error, const char* unit, const std::string& reason = "") {
+  if (!std::isfinite(value)) return reason.empty() ? "unresolved" : "unresolved (" + reason + ")";
+  char text[96];
+  if (std::isfinite(error))
+    std::snprintf(text, sizeof text, "%.4g +/- %.2g %s", value, error, unit);
+  else
+    std::snprintf(text, sizeof text, "%.4g %s", value, unit);
+  return text;
+}
 
 /// Values the user edits; `initial` sets the widgets at start, callbacks report every change.
 struct GuiValues {

@@ -24,14 +24,8 @@ constexpr float kPanelWidthPx = 330.0f;
 constexpr float kSliderWidthPx = 200.0f;
 
 // "value +/- error unit", or "unresolved".
-std::string measured(double value, double error, const char* unit) {
-  if (!std::isfinite(value)) return "unresolved";
-  char text[96];
-  if (std::isfinite(error))
-    std::snprintf(text, sizeof text, "%.4g +/- %.2g %s", value, error, unit);
-  else
-    std::snprintf(text, sizeof text, "%.4g %s", value, unit);
-  return text;
+std::string measured(double value, double error, const char* unit, const std::string& reason = "") {
+  return measured_text(value, error, unit, reason);
 }
 
 }  // namespace
@@ -316,14 +310,19 @@ void GuiWindow::draw_panel() {
   ImGui::Text("t = %.4f s   step %lld", r.time_s, static_cast<long long>(r.step));
   ImGui::Text("particles %lld   discharged %lld", static_cast<long long>(r.particles),
               static_cast<long long>(r.discharged));
-  ImGui::Text("discharge rate: %s", measured(r.discharge_rate_per_s, kNaN, "1/s").c_str());
+  ImGui::Text("discharge rate: %s",
+              measured(r.discharge_rate_per_s, r.discharge_rate_err_per_s, "1/s", r.discharge_reason).c_str());
   ImGui::Text("throughput: %s", measured(r.particle_steps_per_s, kNaN, "particle-steps/s").c_str());
   ImGui::Separator();
-  ImGui::TextUnformatted("Waves (tracker)");
-  ImGui::Text("fronts: %d", r.fronts);
-  ImGui::Text("speed: %s", measured(r.wave_speed_m_per_s, r.wave_speed_err_m_per_s, "m/s").c_str());
-  ImGui::Text("frequency: %s", measured(r.frequency_hz, r.frequency_err_hz, "Hz").c_str());
-  ImGui::Text("wavelength: %s", measured(r.wavelength_m, r.wavelength_err_m, "m").c_str());
+  ImGui::TextUnformatted("Flow waves (the paper's c, f, lambda)");
+  ImGui::Text("fronts: %d (%d live)", r.fronts, r.fronts_live);
+  ImGui::TextWrapped("speed: %s", measured(r.wave_speed_m_per_s, r.wave_speed_err_m_per_s, "m/s", r.wave_speed_reason).c_str());
+  ImGui::TextWrapped("frequency: %s", measured(r.frequency_hz, r.frequency_err_hz, "Hz", r.frequency_reason).c_str());
+  ImGui::TextWrapped("wavelength: %s", measured(r.wavelength_m, r.wavelength_err_m, "m", r.wavelength_reason).c_str());
+  ImGui::TextUnformatted("Static front (opening front, static packing)");
+  ImGui::Text("fronts: %d", r.static_fronts);
+  ImGui::TextWrapped("speed: %s",
+                     measured(r.static_speed_m_per_s, r.static_speed_err_m_per_s, "m/s", r.static_speed_reason).c_str());
   if (!r.message.empty() || !status_.empty()) ImGui::Separator();
   if (!r.message.empty()) ImGui::TextWrapped("%s", r.message.c_str());
   if (!status_.empty()) ImGui::TextWrapped("%s", status_.c_str());
