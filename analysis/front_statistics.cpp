@@ -52,10 +52,11 @@ Measured passage_frequency(const std::vector<const Front*>& fronts, double y_ref
   const double med = median_of(d);
   if (!(med > 0)) return Measured::unresolved("passage frequency: fronts pass at the same time");
   double periods = 0;
-  std::vector<double> per;
+  std::vector<double> per, m_of;
   for (double di : d) {
     const double m = di > 1.6 * med ? std::round(di / med) : 1.0;
     periods += m;
+    m_of.push_back(m);
     per.push_back(di / m);
   }
   const double span = t.back() - t.front();
@@ -64,7 +65,19 @@ Measured passage_frequency(const std::vector<const Front*>& fronts, double y_ref
   mean_std(per, mean_t, sd_t);
   const double rel_t = per.size() >= 2 ? sd_t / std::sqrt(static_cast<double>(per.size())) / mean_t : 0.0;
   const double rel_dt = (dt > 0 ? dt : 0.0) / span;
-  return Measured::of(f, f * std::hypot(rel_t, rel_dt));
+  // The waves of a draining silo are not a stationary train: the frequency of the first half of the
+  // passages and that of the second differ by more than their scatter says (replicas of the default
+  // scene scattered 2x the interval error). Half their difference is added as a drift term:
+  //   σ_f² = f² (rel_t² + rel_dt²) + ((f1 − f2)/2)²,  f_h = Σ periods_h / span_h.
+  double drift = 0;
+  const std::size_t half = d.size() / 2;
+  if (half >= 2 && d.size() - half >= 2) {
+    double p1 = 0, p2 = 0;
+    for (std::size_t i = 0; i < d.size(); ++i) (i < half ? p1 : p2) += m_of[i];
+    const double f1 = p1 / (t[half] - t.front()), f2 = p2 / (t.back() - t[half]);
+    drift = 0.5 * std::abs(f1 - f2);
+  }
+  return Measured::of(f, std::hypot(f * std::hypot(rel_t, rel_dt), drift));
 }
 
 Measured front_spacing(const std::vector<const Front*>& fronts, double y_ref) {

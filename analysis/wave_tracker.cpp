@@ -154,8 +154,13 @@ WaveReport WaveTracker::report() const {
     if (a.resolved && b.resolved) {
       r.estimators_agree = std::abs(a.value - b.value) <= 2.0 * std::hypot(a.error, b.error);
       if (r.estimators_agree) {
+        // The two estimators read the same field in different ways; half their difference is a measure of
+        // what the method itself leaves open and is added to the statistical error:
+        //   σ = sqrt(1/(Σ 1/σ_i²) + ((c1 − c2)/2)²)
+        // (without it, replicas of the default scene scattered 2.2x the reported error; docs/analysis.md).
         const double wa = 1.0 / (a.error * a.error), wb = 1.0 / (b.error * b.error);
-        r.speed_m_per_s = Measured::of((wa * a.value + wb * b.value) / (wa + wb), 1.0 / std::sqrt(wa + wb));
+        r.speed_m_per_s = Measured::of((wa * a.value + wb * b.value) / (wa + wb),
+                                       std::hypot(1.0 / std::sqrt(wa + wb), 0.5 * (a.value - b.value)));
       } else {
         r.speed_m_per_s = Measured::unresolved("estimators disagree (slant stack " + fmt(a.value) + " ± " + fmt(a.error) +
                                                " m/s vs lag correlation " + fmt(b.value) + " ± " + fmt(b.error) + " m/s)");
@@ -169,6 +174,9 @@ WaveReport WaveTracker::report() const {
   }
 
   if (r.speed_m_per_s.resolved) r.speed_over_c0 = r.speed_m_per_s.value / cfg_.expected_speed_m_per_s;
+  if (cfg_.region == FieldRegion::Flowing && (r.speed_m_per_s.resolved || !dom.empty()))
+    r.notes.push_back("errors are this run's own; replicas of the default scene scatter 1.7x the speed error and 2.2x the "
+                      "frequency error (silo run --replicas N measures the spread; docs/analysis.md)");
 
   // Frequency and wavelength from the dominant fronts.
   r.reference_height_m = reference_height(dom, heights_m_);
