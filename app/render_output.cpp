@@ -49,7 +49,7 @@ double nice_up(double x) {
   return 10 * p;
 }
 
-// A symmetric colour range from the data: the 99th percentile of |v| over the finite values, rounded
+// A symmetric colour range from the data: the 98th percentile of |v| over the finite values, rounded
 // up (so that a few extreme bins neither set the scale nor hide a weak signal).
 double robust_range(const std::vector<double>& v) {
   std::vector<double> a;
@@ -57,7 +57,7 @@ double robust_range(const std::vector<double>& v) {
   for (double x : v)
     if (std::isfinite(x)) a.push_back(std::abs(x));
   if (a.empty()) return 1.0;
-  const std::size_t k = std::min(a.size() - 1, static_cast<std::size_t>(0.99 * static_cast<double>(a.size())));
+  const std::size_t k = std::min(a.size() - 1, static_cast<std::size_t>(0.98 * static_cast<double>(a.size())));
   std::nth_element(a.begin(), a.begin() + static_cast<std::ptrdiff_t>(k), a.end());
   return nice_up(a[k]);
 }
@@ -92,7 +92,7 @@ render::SpacetimeField RenderOutput::panel_field(bool anomaly) const {
   const double range = robust_range(f.vy_m_per_s);
   f.vmin_m_per_s = -range;
   f.vmax_m_per_s = range;
-  f.quantity = anomaly ? "v_y − running median, ±P99" : "mean v_y, ±P99";
+  f.quantity = anomaly ? "v_y − running median, ±P98" : "mean v_y, ±P98";
   f.t_axis_min_s = 0.0;
   f.t_axis_max_s = scene_.sim.drain_time_s;
   if (column_top_m_ > 0) f.h_axis_max_m = 1.05 * column_top_m_;

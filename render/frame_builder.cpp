@@ -169,10 +169,11 @@ void annotate_silo(const FrameInput& in, const Layout& L, DrawList* d) {
     add_line(d, r.x0 + 1, y, r.x1 - 1, y, kMarker, 1);
     add_line(d, r.x0 - len, y, r.x0, y, kMarker, tw + 1);
     add_line(d, r.x1, y, r.x1 + len, y, kMarker, tw + 1);
+    // The id inside the strip at its right edge (right of the strip is the colour bar), on a box.
     const std::string tag = front_tag(f);
-    const double x = r.x1 + len + 0.2 * fp, lf = 0.85 * fp;
-    if (boxes.take(x, y - 0.8 * lf, x + text_width_px(tag, lf), y + 0.8 * lf))
-      add_text(d, tag, x, y, lf, HAlign::Left, VAlign::Center, 0, kInk, true);
+    const double lf = 0.85 * fp, x = r.x1 - 0.3 * fp, w = text_width_px(tag, lf);
+    if (boxes.take(x - w, y - 0.8 * lf, x, y + 0.8 * lf))
+      add_text(d, tag, x, y, lf, HAlign::Right, VAlign::Center, 0, kInk, true, true);
   }
 }
 
