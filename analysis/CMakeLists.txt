@@ -8,6 +8,7 @@ add_library(silo_analysis STATIC
   derived.cpp
   discharge.cpp
   fits.cpp
+  first_arrival.cpp
   flow_mask.cpp
   front_statistics.cpp
   global_field.cpp

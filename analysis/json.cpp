@@ -56,6 +56,10 @@ nlohmann::json to_json(const WaveReport& r, bool with_trajectories) {
   put_measured(j, "speed", "m_per_s", r.speed_m_per_s);
   j["estimators_agree"] = r.estimators_agree;
   j["speed_over_c0"] = num(r.speed_over_c0);
+  if (r.kind == "static_front") {
+    put_measured(j, "first_arrival_speed", "m_per_s", r.first_arrival_speed_m_per_s);
+    j["first_arrival_heights"] = r.first_arrival_heights;
+  }
   put_measured(j, "slant_stack_speed", "m_per_s", r.slant_stack_speed_m_per_s);
   put_measured(j, "lag_speed", "m_per_s", r.lag_speed_m_per_s);
   put_measured(j, "front_speed", "m_per_s", r.front_speed_m_per_s);

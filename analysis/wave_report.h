@@ -91,6 +91,8 @@ struct WaveReport {
   Measured lag_speed_m_per_s;              // estimator 2: cross-correlation lag between heights
   Measured speed_m_per_s;                  // the run's wave speed (inverse-variance mean of the two)
   bool estimators_agree = false;           // |c1 − c2| ≤ 2 sqrt(σ1² + σ2²) (false if either is unresolved)
+  Measured first_arrival_speed_m_per_s;    // static front only: the opening front from first arrivals (first_arrival.h)
+  std::int64_t first_arrival_heights = 0;  // heights the opening front reached
   double speed_over_c0 = kNaN;             // c / c0 with c0 = TrackerConfig::expected_speed_m_per_s (NaN if either is unknown)
   // Frequency and wavelength.
   double reference_height_m = kNaN;        // height at which front passages are counted

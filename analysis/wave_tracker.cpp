@@ -45,6 +45,9 @@ WaveTracker::WaveTracker(std::vector<double> heights_m, TrackerConfig config)
       std::max({stack_->history_needed(), lag_->history_needed(), spectrum_->history_needed()}) + 1;
   ring_ = std::make_unique<ColumnRing>(history, nb);
   weight_ring_ = std::make_unique<ColumnRing>(history, nb);
+  if (cfg_.region == FieldRegion::Static && cfg_.causal_speed_m_per_s > 0 && cfg_.detrend_half_window_samples > 0)
+    first_arrival_ = std::make_unique<FirstArrival>(heights_m_, cfg_.causal_origin_height_m, cfg_.causal_origin_time_s,
+                                                    cfg_.causal_speed_m_per_s, cfg_.min_amplitude_m_per_s);
 }
 
 void WaveTracker::add_column(const Column& column) { add_column(column.time_s, column.vy_m_per_s); }
@@ -65,6 +68,7 @@ void WaveTracker::add_column(double time_s, std::span<const double> vy) {
   pending_times_.pop_front();
   // With track_global_field the fronts are found in the same (delayed) field the estimators read.
   if (cfg_.track_global_field) track(column_time_s, zc_, global_.residual_m_per_s());
+  if (first_arrival_) first_arrival_->add(column_time_s, global_.residual_m_per_s());
   ring_->push(zc_);
   weight_ring_->push(weight_);
   stack_->add(*ring_, *weight_ring_);
@@ -174,6 +178,12 @@ WaveReport WaveTracker::report() const {
   }
 
   if (r.speed_m_per_s.resolved) r.speed_over_c0 = r.speed_m_per_s.value / cfg_.expected_speed_m_per_s;
+  if (first_arrival_) {
+    r.first_arrival_speed_m_per_s = first_arrival_->speed_m_per_s();
+    r.first_arrival_heights = static_cast<std::int64_t>(first_arrival_->arrivals());
+  } else {
+    r.first_arrival_speed_m_per_s = Measured::unresolved("first arrival: measured for the static front only");
+  }
   if (cfg_.region == FieldRegion::Flowing && (r.speed_m_per_s.resolved || !dom.empty()))
     r.notes.push_back("errors are this run's own; replicas of the default scene scatter 1.7x the speed error and 2.2x the "
                       "frequency error (silo run --replicas N measures the spread; docs/analysis.md)");

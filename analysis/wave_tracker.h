@@ -19,6 +19,7 @@
 
 #include "analysis/anomaly.h"
 #include "analysis/column_ring.h"
+#include "analysis/first_arrival.h"
 #include "analysis/global_field.h"
 #include "analysis/lag_correlation.h"
 #include "analysis/slant_stack.h"
@@ -61,6 +62,7 @@ class WaveTracker {
   std::unique_ptr<LagCorrelation> lag_;
   std::unique_ptr<WelchSpectrum> spectrum_;
   std::unique_ptr<ColumnRing> ring_, weight_ring_;
+  std::unique_ptr<FirstArrival> first_arrival_;  // the static region's opening front (null elsewhere)
   GlobalField global_;
   std::vector<double> a_, z_, vy_, zc_, weight_;
   std::vector<double> intervals_;

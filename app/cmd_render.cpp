@@ -2,6 +2,7 @@
 // simulation. The spacetime panel of each frame shows the stored columns up to that frame's time.
 #include <cmath>
 #include <cstdio>
+#include <variant>
 
 #include "analysis/derived.h"
 #include "app/commands.h"
@@ -51,8 +52,13 @@ int render_command(const GlobalOptions& g, const std::string& file, const std::s
   }
   if (auto waves = reader.read_waves(store::layout::kWavesStatic)) {
     add_marks(*waves, "S");
-    labels.static_speed_m_per_s = waves->summary.speed_m_per_s;
-    labels.static_speed_err_m_per_s = waves->summary.speed_err_m_per_s;
+    // The opening front's speed from first arrivals, as the live frames show it.
+    auto number = [&](const char* key) {
+      const store::AttributeValue* v = store::find_attribute(waves->summary.extra, key);
+      return v && std::holds_alternative<double>(*v) ? std::get<double>(*v) : std::nan("");
+    };
+    labels.static_speed_m_per_s = number("first_arrival_speed_m_per_s");
+    labels.static_speed_err_m_per_s = number("first_arrival_speed_m_per_s_err");
   }
   const std::size_t nh = field.n_heights();
   for (const auto& info : frames) {

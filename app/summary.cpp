@@ -105,8 +105,9 @@ void print_run_summary(const RunRecord& r, const std::string& dir, bool quiet) {
                                 : ("unresolved (" + r.discharge.reason + ")").c_str());
   std::printf("  flow waves: speed %s; frequency %s; wavelength %s\n", m(r.waves.flow.speed_m_per_s, "m/s").c_str(),
               m(r.waves.flow.frequency_hz, "Hz").c_str(), m(r.waves.flow.wavelength_m, "m").c_str());
-  std::printf("  static front: %d fronts; speed %s\n", r.waves.static_front.n_fronts,
-              m(r.waves.static_front.speed_m_per_s, "m/s").c_str());
+  std::printf("  static front: %d fronts; speed %s; opening front (first arrivals) %s\n", r.waves.static_front.n_fronts,
+              m(r.waves.static_front.speed_m_per_s, "m/s").c_str(),
+              m(r.waves.static_front.first_arrival_speed_m_per_s, "m/s").c_str());
   std::printf("  packing: bulk phi %.3f, coordination %.2f, max delta/R %.3f\n", r.packing_settled.bulk.phi,
               r.packing_settled.bulk.coordination, r.max_overlap_ratio);
 }

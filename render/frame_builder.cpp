@@ -249,7 +249,7 @@ std::string speed_line(const FrameLabels& l, const std::vector<FrontMark>& front
   int live = 0;
   for (const FrontMark& f : fronts) live += f.live ? 1 : 0;
   return "flow waves " + format_value_error(l.speed_m_per_s, l.speed_err_m_per_s, "m/s") + ", " +
-         format_value_error(l.frequency_hz, l.frequency_err_hz, "Hz") + "   static front " +
+         format_value_error(l.frequency_hz, l.frequency_err_hz, "Hz") + "   opening front " +
          format_value_error(l.static_speed_m_per_s, l.static_speed_err_m_per_s, "m/s") + "   fronts " +
          std::to_string(live) + " live / " + std::to_string(fronts.size());
 }

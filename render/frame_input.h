@@ -51,7 +51,7 @@ struct FrameLabels {
   double speed_err_m_per_s = kNaN;         // its error
   double frequency_hz = kNaN;              // front frequency (NaN = unresolved)
   double frequency_err_hz = kNaN;          // its error
-  double static_speed_m_per_s = kNaN;      // the static front's speed (NaN = unresolved or not measured)
+  double static_speed_m_per_s = kNaN;      // the opening front's speed from first arrivals (NaN = unresolved)
   double static_speed_err_m_per_s = kNaN;  // its error
   std::string title;                       // optional free text (scene name), shown top left
 };

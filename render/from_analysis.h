@@ -58,10 +58,10 @@ inline void set_wave_labels(const analysis::WaveReport& r, FrameLabels* l) {
   l->frequency_err_hz = r.frequency_hz.resolved ? r.frequency_hz.error : kNaN;
 }
 
-// The flow waves into the speed and frequency labels, the static front's speed into its own.
+// The flow waves into the speed and frequency labels, the opening front's (first arrivals) into its own.
 inline void set_wave_labels(const analysis::RunWaves& w, FrameLabels* l) {
   set_wave_labels(w.flow, l);
-  const analysis::Measured& s = w.static_front.speed_m_per_s;
+  const analysis::Measured& s = w.static_front.first_arrival_speed_m_per_s;
   l->static_speed_m_per_s = s.resolved ? s.value : kNaN;
   l->static_speed_err_m_per_s = s.resolved ? s.error : kNaN;
 }

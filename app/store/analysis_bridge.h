@@ -78,6 +78,7 @@ inline std::pair<std::vector<WaveFrontRecord>, WaveSummaryRecord> wave_records(c
   measured("front_speed_m_per_s", report.front_speed_m_per_s);
   measured("slant_stack_speed_m_per_s", report.slant_stack_speed_m_per_s);
   measured("lag_speed_m_per_s", report.lag_speed_m_per_s);
+  if (report.kind == "static_front") measured("first_arrival_speed_m_per_s", report.first_arrival_speed_m_per_s);
   measured("passage_frequency_hz", report.passage_frequency_hz);
   measured("spectral_frequency_hz", report.spectral_frequency_hz);
   measured("spacing_wavelength_m", report.spacing_wavelength_m);

@@ -140,3 +140,19 @@ TEST(RealRunWaves, DisagreeingEstimatorsGiveNoSpeed) {
     }
   }
 }
+
+TEST(RealRunWaves, TheOpeningFrontFromFirstArrivals) {
+  // A quiet settled column (noise σ = 0.002 m/s) that an opening front from the floor at t = 0.05 s crosses
+  // at 140 m/s (−0.05 m/s, σ = 2 m), followed by nothing: the first arrivals per height lie on its line,
+  // and the static front's first-arrival speed is 140 m/s within 3 %. On the noise alone (no front) the
+  // arrivals, if any, lie on no line: unresolved.
+  const SpacetimeField f = make_field(grid(), {{0.05, 0.0, 140.0, -0.05, 2.0}}, 0.002, 61);
+  const WaveReport r = analyze_spacetime(f, static_front_config(scales()));
+  ASSERT_TRUE(r.first_arrival_speed_m_per_s.resolved) << r.first_arrival_speed_m_per_s.reason;
+  EXPECT_NEAR(r.first_arrival_speed_m_per_s.value / 140.0, 1.0, 0.03) << r.first_arrival_speed_m_per_s.value;
+  EXPECT_GE(r.first_arrival_heights, 100);
+  const WaveReport quiet = analyze_spacetime(make_field(grid(), {}, 0.002, 62), static_front_config(scales()));
+  EXPECT_FALSE(quiet.first_arrival_speed_m_per_s.resolved) << quiet.first_arrival_speed_m_per_s.value;
+  // The flow analysis does not pick arrivals.
+  EXPECT_FALSE(analyze_spacetime(f, flow_wave_config(scales())).first_arrival_speed_m_per_s.resolved);
+}
