@@ -149,6 +149,9 @@ int analyze_command(const GlobalOptions&, const AnalyzeOptions& o) {
                 w->estimators_agree ? "they agree" : "they DISAGREE beyond their errors, or one is unresolved");
     std::printf("    frequency:   %s\n", m(w->frequency_hz, "Hz").c_str());
     std::printf("    wavelength:  %s\n", m(w->wavelength_m, "m").c_str());
+    if (w->kind == "static_front")
+      std::printf("    opening front (first arrivals at %lld heights): %s\n", static_cast<long long>(w->first_arrival_heights),
+                  m(w->first_arrival_speed_m_per_s, "m/s").c_str());
   }
   if (!exits.time_s.empty())
     std::printf("  discharge:   %zu particles; rate %s\n", exits.time_s.size(),
