@@ -139,6 +139,7 @@ struct TrackerConfig {
   // zone would otherwise be taken for fronts.
   double min_front_speed_m_per_s = 0;
   std::size_t max_trajectory_points = 512; // trajectory kept per front (decimated beyond)
+  std::size_t max_fronts_listed = 200;     // WaveReport::fronts keeps the most significant (most detections) beyond this
   // Global estimators.
   int stack_bins = 48;                     // height extent of one slant-stack line (bins)
   double min_bins_per_sample = 0.05;       // slowest speed searched by the global estimators

@@ -212,6 +212,17 @@ WaveReport WaveTracker::report() const {
     r.wavelength_m = Measured::unresolved(!r.speed_m_per_s.resolved ? r.speed_m_per_s.reason : r.frequency_hz.reason);
   }
   r.spacing_wavelength_m = dom.empty() ? Measured::unresolved(no_front_reason) : front_spacing(dom, r.reference_height_m);
+  // The list (not the counts or the statistics above) is capped by significance: the fronts with the most
+  // detections, in id order.
+  if (r.fronts.size() > cfg_.max_fronts_listed) {
+    std::vector<Front> kept = r.fronts;
+    std::stable_sort(kept.begin(), kept.end(), [](const Front& a, const Front& b) { return a.n_points > b.n_points; });
+    kept.resize(cfg_.max_fronts_listed);
+    std::sort(kept.begin(), kept.end(), [](const Front& a, const Front& b) { return a.id < b.id; });
+    r.notes.push_back("fronts lists the " + std::to_string(kept.size()) + " of " + std::to_string(r.fronts.size()) +
+                      " fronts with the most detections");
+    r.fronts = std::move(kept);
+  }
   return r;
 }
 

@@ -156,3 +156,18 @@ TEST(RealRunWaves, TheOpeningFrontFromFirstArrivals) {
   // The flow analysis does not pick arrivals.
   EXPECT_FALSE(analyze_spacetime(f, flow_wave_config(scales())).first_arrival_speed_m_per_s.resolved);
 }
+
+TEST(RealRunWaves, TheFrontListIsCappedBySignificance) {
+  // Five fronts born at the floor, the list capped at 3: the counts and the frequency still use all
+  // five, the list keeps the three with the most detections and says so in the notes.
+  std::vector<SynthFront> real;
+  for (int i = 0; i < 5; ++i) real.push_back({0.3 + 0.3 * i, 0.0, 150.0, 0.1, 2.0});
+  TrackerConfig c = static_front_config(scales());
+  c.max_fronts_listed = 3;
+  const WaveReport r = analyze_spacetime(make_field(grid(), real, 0.01, 21), c);
+  EXPECT_EQ(r.n_fronts, 5);
+  ASSERT_EQ(r.fronts.size(), 3u);
+  bool noted = false;
+  for (const std::string& n : r.notes) noted = noted || n.find("3 of 5") != std::string::npos;
+  EXPECT_TRUE(noted);
+}
