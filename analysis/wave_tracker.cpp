@@ -202,7 +202,25 @@ WaveReport WaveTracker::report() const {
       r.spectral_frequency_hz = f.resolved ? Measured::of(f.value / dt, f.error / dt) : f;
     }
   }
-  r.frequency_hz = r.passage_frequency_hz.resolved ? r.passage_frequency_hz : r.spectral_frequency_hz;
+  // The frequency: where both the passages and the spectrum resolve one, only if they agree,
+  // |f1 − f2| ≤ 2 sqrt(σ1² + σ2²) (then their inverse-variance mean); else the one that resolved.
+  const Measured& fp = r.passage_frequency_hz;
+  const Measured& fs = r.spectral_frequency_hz;
+  if (fp.resolved && fs.resolved) {
+    if (std::abs(fp.value - fs.value) <= 2.0 * std::hypot(fp.error, fs.error)) {
+      const double wp = 1.0 / (fp.error * fp.error), ws = 1.0 / (fs.error * fs.error);
+      r.frequency_hz = Measured::of((wp * fp.value + ws * fs.value) / (wp + ws), 1.0 / std::sqrt(wp + ws));
+    } else {
+      r.frequency_hz = Measured::unresolved("estimators disagree (passages " + fmt(fp.value) + " ± " + fmt(fp.error) +
+                                            " Hz vs spectrum " + fmt(fs.value) + " ± " + fmt(fs.error) + " Hz)");
+      r.notes.push_back("frequency unresolved: " + r.frequency_hz.reason);
+    }
+  } else {
+    r.frequency_hz = fp.resolved ? fp : fs;
+    if (fp.resolved && !fs.resolved)
+      r.notes.push_back("frequency from passages only: the spectrum needs " + std::to_string(cfg_.fft_size) +
+                        " samples (" + fmt(cfg_.fft_size * dt) + " s) and a clear peak (" + fs.reason + ")");
+  }
   if (r.speed_m_per_s.resolved && r.frequency_hz.resolved) {
     // λ = c / f,  σ_λ = λ sqrt((σ_c/c)² + (σ_f/f)²).
     const double lam = r.speed_m_per_s.value / r.frequency_hz.value;
