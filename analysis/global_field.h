@@ -3,7 +3,7 @@
 // Off (TrackerConfig::detrend_half_window_samples = 0, the default): the tracker's own normalised
 // anomaly, z_c = ω clamp(z, −8, 8), with ω = 0 only in empty bins (and in the flowing zone when
 // flow_mask_speed_m_per_s > 0, judged on vy itself).
-// On (for real runs; app/sampling.h): per bin
+// On (for real runs; analysis/run_wave_config.h): per bin
 //   b = centred running median of vy over 2D + 1 columns (baseline.h),  r = vy − b,
 //   z = r / s  (s the robust running scale of r, anomaly.h),
 //   ω = 0 in the flowing zone b < −v_flow, widened and held (flow_mask.h), else 1,

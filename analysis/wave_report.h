@@ -148,7 +148,7 @@ struct TrackerConfig {
   int height_groups = 4;                   // height groups for the lag estimator's error
   int fft_size = 1024;                     // Welch segment length (samples) of the spectrum
   // What the global estimators read (global_field.h). The defaults read the tracker's own anomaly
-  // (synthetic fields); app/sampling.h switches all of this on for real runs, where the flowing zone's
+  // (synthetic fields); analysis/run_wave_config.h switches all of this on for real runs, where the flowing zone's
   // speckle, its slowly rising edge and the whole packing ringing at once swamp the fronts.
   int detrend_half_window_samples = 0;     // D of the centred running-median baseline (0 = off)
   double flow_mask_speed_m_per_s = 0;      // bins with baseline vy below −this are masked (0 = off)

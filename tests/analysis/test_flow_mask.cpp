@@ -16,7 +16,7 @@ using namespace silo::analysis::testing;
 
 namespace {
 
-// The settings app/sampling.h uses on real runs (v_flow = 0.05 v_G = 0.22 m/s at G = 1 g, d = 1 m).
+// The static-packing settings real runs used before analysis/run_wave_config.h (v_flow = 0.05 v_G = 0.22 m/s at G = 1 g, d = 1 m).
 TrackerConfig real_run_config() {
   TrackerConfig t;
   t.min_front_speed_m_per_s = 31.6;
