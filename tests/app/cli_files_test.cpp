@@ -63,16 +63,8 @@ TEST(CliFiles, AnalyzeReproducesTheRunFromTheStoredFile) {
 // it was interrupted and when.
 TEST(CliFiles, InterruptStopsCleanlyWithValidFiles) {
   const std::string out = fresh_dir("cli-sigint");
-  const pid_t pid = fork();
+  const pid_t pid = spawn_silo({"run", tiny(), "--quiet", "--out", out, "--set", "drain=60"});
   ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const std::string cache = ::testing::TempDir() + "/silo-cli-cache";
-    setenv("SILO_CACHE_DIR", cache.c_str(), 1);
-    freopen("/dev/null", "w", stdout);
-    freopen("/dev/null", "w", stderr);
-    execl(SILO_BINARY, SILO_BINARY, "run", tiny().c_str(), "--quiet", "--out", out.c_str(), "--set", "drain=60", nullptr);
-    _exit(127);
-  }
   // Wait until the drain has started (run.h5.partial exists), then half a second more.
   for (int k = 0; k < 600 && !fs::exists(out + "/run.h5.partial"); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   std::this_thread::sleep_for(std::chrono::milliseconds(500));

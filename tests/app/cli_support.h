@@ -4,12 +4,14 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace silo::test {
 
@@ -30,6 +32,22 @@ inline Result run_silo(const std::string& args) {
   const int status = pclose(p);
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+// Starts the silo binary with these arguments in a child process (the tests' settle cache, output to
+// /dev/null) and returns its pid, for tests that signal a running silo.
+inline pid_t spawn_silo(const std::vector<std::string>& args) {
+  const pid_t pid = fork();
+  if (pid != 0) return pid;
+  const std::string cache = ::testing::TempDir() + "/silo-cli-cache";
+  setenv("SILO_CACHE_DIR", cache.c_str(), 1);
+  freopen("/dev/null", "w", stdout);
+  freopen("/dev/null", "w", stderr);
+  std::vector<char*> argv{const_cast<char*>(SILO_BINARY)};
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  execv(SILO_BINARY, argv.data());
+  _exit(127);
 }
 
 inline std::string tiny() { return std::string(SILO_SOURCE_DIR) + "/tests/app/scenes/tiny.toml"; }

@@ -113,17 +113,8 @@ TEST(ReplicasCli, ThreeReplicasAndTheirAggregate) {
 // replicas.json says the set was interrupted and what completed.
 TEST(ReplicasCli, InterruptStopsTheSetCleanly) {
   const std::string out = fresh_dir("cli-replicas-sigint");
-  const pid_t pid = fork();
+  const pid_t pid = spawn_silo({"run", tiny(), "--replicas", "3", "--no-render", "--out", out, "--set", "drain=60"});
   ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const std::string cache = ::testing::TempDir() + "/silo-cli-cache";
-    setenv("SILO_CACHE_DIR", cache.c_str(), 1);
-    freopen("/dev/null", "w", stdout);
-    freopen("/dev/null", "w", stderr);
-    execl(SILO_BINARY, SILO_BINARY, "run", tiny().c_str(), "--replicas", "3", "--no-render", "--out", out.c_str(), "--set",
-          "drain=60", nullptr);
-    _exit(127);
-  }
   const std::string partial = out + "/replica_0/run.h5.partial";
   for (int k = 0; k < 600 && !fs::exists(partial); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
