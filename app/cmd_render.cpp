@@ -1,5 +1,6 @@
 // silo render RUN.h5 --out DIR: the stored frames drawn again (PNG, movie, spacetime image), no
 // simulation. The spacetime panel of each frame shows the stored columns up to that frame's time.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <variant>
@@ -76,14 +77,39 @@ int render_command(const GlobalOptions& g, const std::string& file, const std::s
     in.spacetime.vmax_m_per_s = vy;
     in.spacetime.t_axis_min_s = 0.0;
     in.spacetime.t_axis_max_s = scene.sim.drain_time_s;
-    // The fronts as the run saw them at this time: born before it; still live if they lasted beyond it.
-    for (render::FrontMark m : marks) {
-      if (m.birth_time_s > info.time_s) continue;
-      if (m.last_time_s > info.time_s) {
+    // The fronts as the run drew them: the frame's stored live fronts, and the run's fronts that had
+    // finished by then. Files written before frames kept their live fronts: the fronts born before this
+    // time, live while they lasted beyond it.
+    if (const auto live = reader.read_frame_fronts(info.index)) {
+      for (const store::WaveFrontRecord& f : *live) {
+        render::FrontMark m;
+        m.id = static_cast<int>(f.id);
+        m.tag_prefix = f.kind == 0 ? "F" : "S";
+        m.polarity = static_cast<int>(f.polarity);
+        m.birth_time_s = f.birth_time_s;
+        m.birth_height_m = f.birth_height_m;
+        m.speed_m_per_s = f.speed_m_per_s;
+        m.speed_err_m_per_s = f.speed_err_m_per_s;
+        m.last_time_s = f.end_time_s;
+        m.current_height_m = f.end_height_m;
         m.live = true;
-        m.last_time_s = info.time_s;
+        in.fronts.push_back(m);
       }
-      in.fronts.push_back(m);
+      for (const render::FrontMark& m : marks) {
+        const bool is_live = std::any_of(in.fronts.begin(), in.fronts.end(), [&](const render::FrontMark& l) {
+          return l.live && l.id == m.id && l.tag_prefix == m.tag_prefix;
+        });
+        if (!is_live && m.last_time_s <= info.time_s) in.fronts.push_back(m);
+      }
+    } else {
+      for (render::FrontMark m : marks) {
+        if (m.birth_time_s > info.time_s) continue;
+        if (m.last_time_s > info.time_s) {
+          m.live = true;
+          m.last_time_s = info.time_s;
+        }
+        in.fronts.push_back(m);
+      }
     }
     sink.add_frame(std::move(in));
   }

@@ -51,10 +51,11 @@ StoreOutput::StoreOutput(const Scene& scene, const std::string& path, std::vecto
   writer_ = std::make_unique<store::StoreWriter>(store::StoreWriter::resume(path));
 }
 
-void StoreOutput::consume(const Frame& f, const WaveTrackers&) {
+void StoreOutput::consume(const Frame& f, const WaveTrackers& trackers) {
   store::append_columns(*writer_, heights_, f.columns);
   if (!f.exits.empty()) store::append_exit_records(*writer_, f.exits);
-  if (f.draw && f.snapshot && scene_.output.store_frames) writer_->write_frame(*f.snapshot);
+  if (f.draw && f.snapshot && scene_.output.store_frames)
+    writer_->write_frame(*f.snapshot, store::live_front_records(trackers.flow.live_fronts(), trackers.static_front.live_fronts()));
   const auto now = std::chrono::steady_clock::now();
   if (f.checkpoint) writer_->write_checkpoint(*f.checkpoint);
   if (f.checkpoint || std::chrono::duration<double>(now - last_flush_).count() > scene_.output.flush_interval_s) {

@@ -56,6 +56,18 @@ inline analysis::SpacetimeField to_field(SpacetimeData&& data) {
   return f;
 }
 
+/// The fronts live now (both trackers) as store records, for a frame's live_fronts table (kind 0: flow,
+/// 1: static; end_time_s = the last detection, end_height_m = the fitted height now).
+inline std::vector<WaveFrontRecord> live_front_records(const std::vector<analysis::LiveFront>& flow,
+                                                       const std::vector<analysis::LiveFront>& static_front) {
+  std::vector<WaveFrontRecord> out;
+  for (int kind = 0; kind < 2; ++kind)
+    for (const analysis::LiveFront& f : kind == 0 ? flow : static_front)
+      out.push_back({f.id, f.birth_time_s, f.birth_height_m, f.speed_m_per_s, f.speed_err_m_per_s, f.last_time_s,
+                     f.current_height_m, 0.0, f.polarity, 0, kind});
+  return out;
+}
+
 /// The wave report as store records: every front, the run's speed, frequency and wavelength with
 /// errors (NaN if unresolved), and the other estimators and counts as extra /waves attributes.
 inline std::pair<std::vector<WaveFrontRecord>, WaveSummaryRecord> wave_records(const analysis::WaveReport& report) {
@@ -63,7 +75,7 @@ inline std::pair<std::vector<WaveFrontRecord>, WaveSummaryRecord> wave_records(c
   fronts.reserve(report.fronts.size());
   for (const analysis::Front& f : report.fronts)
     fronts.push_back({f.id, f.birth_time_s, f.birth_height_m, f.speed_m_per_s, f.speed_err_m_per_s, f.death_time_s,
-                      f.death_height_m, f.amplitude_m_per_s, f.polarity, f.n_points});
+                      f.death_height_m, f.amplitude_m_per_s, f.polarity, f.n_points, report.kind == "flow" ? 0 : 1});
   WaveSummaryRecord s;
   s.speed_m_per_s = report.speed_m_per_s.value;
   s.speed_err_m_per_s = report.speed_m_per_s.error;

@@ -48,6 +48,7 @@ struct WaveFrontRecord {
   double amplitude_m_per_s = 0.0;      ///< largest |vy anomaly| along the track
   std::int64_t polarity = 0;           ///< +1 anomaly above the running mean, -1 below
   std::int64_t n_points = 0;           ///< detections on the track
+  std::int64_t kind = 0;               ///< 0: a flow-wave front (/waves), 1: a static front (/waves_static)
   bool operator==(const WaveFrontRecord&) const = default;
 };
 

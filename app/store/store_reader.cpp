@@ -65,6 +65,26 @@ struct StoreReader::Impl {
     return object;
   }
 
+  // A table of fronts stored as parallel 1D datasets in group f (empty if it has none).
+  std::vector<WaveFrontRecord> front_columns(const std::string& f) const {
+    std::vector<WaveFrontRecord> out;
+    if (!h5::exists(file.get(), f + "/id")) return out;
+    const std::vector<std::int64_t> id = vec<std::int64_t>(f + "/id");
+    const long long n = static_cast<long long>(id.size());
+    auto reals = [&](const char* field) { return vec<double>(f + "/" + field, n); };
+    auto ints = [&](const char* field) {
+      return h5::exists(file.get(), f + "/" + field) ? vec<std::int64_t>(f + "/" + field, n)
+                                                     : std::vector<std::int64_t>(static_cast<std::size_t>(n), 0);
+    };
+    const auto bt = reals("birth_time_s"), bh = reals("birth_height_m"), sp = reals("speed_m_per_s"),
+               se = reals("speed_err_m_per_s"), et = reals("end_time_s"), eh = reals("end_height_m"),
+               am = reals("amplitude_m_per_s");
+    const auto po = ints("polarity"), np = ints("n_points"), kd = ints("kind");
+    for (long long k = 0; k < n; ++k)
+      out.push_back({id[k], bt[k], bh[k], sp[k], se[k], et[k], eh[k], am[k], po[k], np[k], kd[k]});
+    return out;
+  }
+
   // (index, link name) of every group under /frames whose name is a whole number, by index.
   std::vector<std::pair<std::int64_t, std::string>> frame_links() const {
     std::vector<std::pair<std::int64_t, std::string>> out;
@@ -329,22 +349,20 @@ std::optional<WavesRecord> StoreReader::read_waves(const std::string& group) con
     else if (a.key == "wavelength_err_m") s.wavelength_err_m = number_or(v, s.wavelength_err_m);
     else if (a.key != "front_count") s.extra.push_back(std::move(a));
   }
-  const std::string f = group + "/fronts";
-  if (!h5::exists(m.file.get(), f + "/id")) return out;
-  const std::vector<std::int64_t> id = m.vec<std::int64_t>(f + "/id");
-  const long long n = static_cast<long long>(id.size());
-  auto reals = [&](const char* field) { return m.vec<double>(f + "/" + field, n); };
-  auto ints = [&](const char* field) {
-    return h5::exists(m.file.get(), f + "/" + field) ? m.vec<std::int64_t>(f + "/" + field, n)
-                                                     : std::vector<std::int64_t>(static_cast<std::size_t>(n), 0);
-  };
-  const auto bt = reals("birth_time_s"), bh = reals("birth_height_m"), sp = reals("speed_m_per_s"),
-             se = reals("speed_err_m_per_s"), et = reals("end_time_s"), eh = reals("end_height_m"),
-             am = reals("amplitude_m_per_s");
-  const auto po = ints("polarity"), np = ints("n_points");
-  for (long long k = 0; k < n; ++k)
-    out.fronts.push_back({id[k], bt[k], bh[k], sp[k], se[k], et[k], eh[k], am[k], po[k], np[k]});
+  out.fronts = m.front_columns(group + "/fronts");
   return out;
+}
+
+std::optional<std::vector<WaveFrontRecord>> StoreReader::read_frame_fronts(std::int64_t index) const {
+  h5::silence_errors();
+  const Impl& m = *impl_;
+  for (const auto& [i, link] : m.frame_links())
+    if (i == index) {
+      const std::string p = std::string(layout::kFrames) + "/" + link + "/live_fronts";
+      if (!h5::exists(m.file.get(), p.c_str())) return std::nullopt;  // written before frames kept them
+      return m.front_columns(p);
+    }
+  return std::nullopt;
 }
 
 }  // namespace silo::store

@@ -51,6 +51,8 @@ class StoreReader {
   std::vector<FrameInfo> list_frames() const;
   /// /frames/<index> as a Snapshot. Throws StoreError if it is absent or inconsistent.
   sim::Snapshot read_frame(std::int64_t index) const;
+  /// The fronts live at frame `index` (its live_fronts table); nullopt for files written before frames kept them.
+  std::optional<std::vector<WaveFrontRecord>> read_frame_fronts(std::int64_t index) const;
 
   /// True if the file holds a checkpoint.
   bool has_checkpoint() const;

@@ -123,6 +123,28 @@ struct StagedWaves {
 
 }  // namespace
 
+// A table of fronts as parallel 1D datasets in group g (/waves/fronts, a frame's live_fronts).
+void write_front_columns(hid_t g, const std::vector<WaveFrontRecord>& fr) {
+  auto column = [&](const char* n, auto member) {
+    using V = std::remove_cvref_t<decltype(fr[0].*member)>;
+    std::vector<V> values;
+    values.reserve(fr.size());
+    for (const WaveFrontRecord& r : fr) values.push_back(r.*member);
+    h5::write_vector<V>(g, n, values, std::is_same_v<V, double> ? H5T_IEEE_F64LE : H5T_STD_I64LE, 0);
+  };
+  column("id", &WaveFrontRecord::id);
+  column("birth_time_s", &WaveFrontRecord::birth_time_s);
+  column("birth_height_m", &WaveFrontRecord::birth_height_m);
+  column("speed_m_per_s", &WaveFrontRecord::speed_m_per_s);
+  column("speed_err_m_per_s", &WaveFrontRecord::speed_err_m_per_s);
+  column("end_time_s", &WaveFrontRecord::end_time_s);
+  column("end_height_m", &WaveFrontRecord::end_height_m);
+  column("amplitude_m_per_s", &WaveFrontRecord::amplitude_m_per_s);
+  column("polarity", &WaveFrontRecord::polarity);
+  column("n_points", &WaveFrontRecord::n_points);
+  column("kind", &WaveFrontRecord::kind);
+}
+
 struct StoreWriter::Impl {
   std::filesystem::path path;
   std::string name;  // path as text, for messages
@@ -145,6 +167,7 @@ struct StoreWriter::Impl {
 
   // Frames, waves, checkpoint.
   std::vector<sim::Snapshot> staged_frames;
+  std::vector<std::vector<WaveFrontRecord>> staged_frame_fronts;  // each staged frame's live fronts
   std::int64_t frames_total = 0, frames_flushed = 0;
   std::vector<StagedWaves> staged_waves;  // one per wave group
   std::optional<StagedCheckpoint> staged_checkpoint;
@@ -208,7 +231,8 @@ struct StoreWriter::Impl {
     const hid_t f = file.get();
     h5::ensure_group(f, layout::kFrames);
     const int level = options.frame_deflate_level;
-    for (const sim::Snapshot& s : staged_frames) {
+    for (std::size_t k = 0; k < staged_frames.size(); ++k) {
+      const sim::Snapshot& s = staged_frames[k];
       const std::string group_path = frame_name(frames_flushed);
       Handle g = check(H5Gcreate2(f, group_path.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                        "cannot create group " + group_path);
@@ -225,9 +249,14 @@ struct StoreWriter::Impl {
       h5::write_vector<double>(g.get(), "vy", s.vy, t, level);
       h5::write_vector<double>(g.get(), "vz", s.vz, t, level);
       h5::write_vector<double>(g.get(), "radius", s.radius, t, level);
+      // The fronts live at this frame, so that silo render draws the marks the run drew.
+      Handle lf = check(H5Gcreate2(g.get(), "live_fronts", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                        "cannot create group " + group_path + "/live_fronts");
+      write_front_columns(lf.get(), staged_frame_fronts[k]);
       ++frames_flushed;
     }
     staged_frames.clear();
+    staged_frame_fronts.clear();
   }
 
   void flush_waves() {
@@ -242,28 +271,11 @@ struct StoreWriter::Impl {
     delete_if_exists(f, fronts_path);
     Handle g = check(H5Gcreate2(f, fronts_path.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                      "cannot create group " + fronts_path);
-    const std::vector<WaveFrontRecord>& fr = staged.fronts;
-    auto column = [&](const char* n, auto member) {
-      using V = std::remove_cvref_t<decltype(fr[0].*member)>;
-      std::vector<V> values;
-      values.reserve(fr.size());
-      for (const WaveFrontRecord& r : fr) values.push_back(r.*member);
-      h5::write_vector<V>(g.get(), n, values, std::is_same_v<V, double> ? H5T_IEEE_F64LE : H5T_STD_I64LE, 0);
-    };
-    column("id", &WaveFrontRecord::id);
-    column("birth_time_s", &WaveFrontRecord::birth_time_s);
-    column("birth_height_m", &WaveFrontRecord::birth_height_m);
-    column("speed_m_per_s", &WaveFrontRecord::speed_m_per_s);
-    column("speed_err_m_per_s", &WaveFrontRecord::speed_err_m_per_s);
-    column("end_time_s", &WaveFrontRecord::end_time_s);
-    column("end_height_m", &WaveFrontRecord::end_height_m);
-    column("amplitude_m_per_s", &WaveFrontRecord::amplitude_m_per_s);
-    column("polarity", &WaveFrontRecord::polarity);
-    column("n_points", &WaveFrontRecord::n_points);
+    write_front_columns(g.get(), staged.fronts);
     const WaveSummaryRecord& s = staged.summary;
     // Replace every attribute of /waves, so stale extras from an earlier call do not linger.
     for (const Attribute& old : h5::read_attributes(waves.get())) H5Adelete(waves.get(), old.key.c_str());
-    h5::write_attribute(waves.get(), {"front_count", static_cast<std::int64_t>(fr.size())});
+    h5::write_attribute(waves.get(), {"front_count", static_cast<std::int64_t>(staged.fronts.size())});
     h5::write_attribute(waves.get(), {"speed_m_per_s", s.speed_m_per_s});
     h5::write_attribute(waves.get(), {"speed_err_m_per_s", s.speed_err_m_per_s});
     h5::write_attribute(waves.get(), {"frequency_hz", s.frequency_hz});
@@ -487,7 +499,7 @@ void StoreWriter::append_exits(std::span<const std::int32_t> tag, std::span<cons
   m.maybe_flush(staged_bytes());
 }
 
-std::int64_t StoreWriter::write_frame(const sim::Snapshot& snapshot) {
+std::int64_t StoreWriter::write_frame(const sim::Snapshot& snapshot, std::span<const WaveFrontRecord> live_fronts) {
   Impl& m = *impl_;
   m.require_open();
   const std::size_t n = snapshot.tag.size();
@@ -497,6 +509,7 @@ std::int64_t StoreWriter::write_frame(const sim::Snapshot& snapshot) {
       throw StoreError("'" + m.name + "': write_frame: a snapshot array has " + std::to_string(v->size()) +
                        " entries but there are " + std::to_string(n) + " tags");
   m.staged_frames.push_back(snapshot);
+  m.staged_frame_fronts.emplace_back(live_fronts.begin(), live_fronts.end());
   const std::int64_t index = m.frames_total++;
   m.maybe_flush(staged_bytes());
   return index;

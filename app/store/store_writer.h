@@ -76,7 +76,8 @@ class StoreWriter {
   void append_exits(std::span<const std::int32_t> tag, std::span<const double> time_s);
 
   /// Stage a frame (copied); it becomes /frames/<index> with index 0, 1, 2, ... Returns the index.
-  std::int64_t write_frame(const sim::Snapshot& snapshot);
+  /// live_fronts: the fronts the trackers follow at this frame (stored as the frame's live_fronts table).
+  std::int64_t write_frame(const sim::Snapshot& snapshot, std::span<const WaveFrontRecord> live_fronts = {});
 
   /// Stage a checkpoint (copied); at flush it replaces /checkpoint. It records how many spacetime
   /// columns, exits and frames had been appended when this was called (for a consistent resume).

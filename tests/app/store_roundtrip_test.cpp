@@ -192,6 +192,26 @@ TEST(StoreRoundTrip, FramesRoundTripBitwise) {
   EXPECT_THROW(r.read_frame(3), StoreError);
 }
 
+// Each frame keeps the fronts live at it (both kinds), so that silo render draws the run's marks; a frame
+// written with none has an empty table.
+TEST(StoreRoundTrip, FramesKeepTheirLiveFronts) {
+  ScratchDir dir;
+  const std::vector<WaveFrontRecord> live = {{3, 0.5, 10.0, 120.0, 2.0, 0.9, 58.0, 0.0, -1, 0, 0},
+                                             {7, 0.2, 30.0, 140.0, 3.0, 0.9, 128.0, 0.0, +1, 0, 1}};
+  {
+    StoreWriter w(dir.file("run.h5"), {});
+    w.write_frame(test::make_snapshot(10, 1), live);
+    w.write_frame(test::make_snapshot(10, 2));
+  }
+  StoreReader r(dir.file("run.h5"));
+  const auto f0 = r.read_frame_fronts(0), f1 = r.read_frame_fronts(1);
+  ASSERT_TRUE(f0.has_value());
+  EXPECT_EQ(*f0, live);
+  ASSERT_TRUE(f1.has_value());
+  EXPECT_TRUE(f1->empty());
+  EXPECT_FALSE(r.read_frame_fronts(2).has_value());
+}
+
 // The checkpoint comes back bit for bit, including a uint64 RNG state above INT64_MAX, and a second
 // checkpoint replaces the first (with the counts of what had been appended when it was taken).
 TEST(StoreRoundTrip, CheckpointRoundTripsAndIsReplaced) {
