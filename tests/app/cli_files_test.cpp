@@ -59,6 +59,28 @@ TEST(CliFiles, AnalyzeReproducesTheRunFromTheStoredFile) {
   EXPECT_EQ(j["discharge"], s["discharge"]);
 }
 
+// silo render replays the stored columns through the run's trackers and renderer: its frames are the
+// run's frames (no pixel off by more than 12 in any channel), panel, header and marks included.
+TEST(CliFiles, RenderRedrawsTheRunsFramesExactly) {
+  const std::string out = fresh_dir("cli-render-same");
+  ASSERT_EQ(run_silo("run " + tiny() + " --quiet --out " + out + " --set output.frame_interval_s=0.2 --set output.movie=false").code, 0);
+  const Result r = run_silo("--quiet render " + out + "/run.h5 --out " + out + "/again");
+  ASSERT_EQ(r.code, 0) << r.output;
+  int compared = 0;
+  for (const auto& e : fs::directory_iterator(out + "/frames")) {
+    silo::render::RgbImage a, b;
+    std::string err;
+    ASSERT_TRUE(silo::render::read_png(e.path().string(), &a, &err)) << err;
+    ASSERT_TRUE(silo::render::read_png(out + "/again/frames/" + e.path().filename().string(), &b, &err)) << err;
+    ASSERT_EQ(a.rgb.size(), b.rgb.size());
+    std::size_t off = 0;
+    for (std::size_t i = 0; i < a.rgb.size(); ++i) off += std::abs(int(a.rgb[i]) - int(b.rgb[i])) > silo::render::test::kPixelTolerance;
+    EXPECT_EQ(off, 0u) << e.path().filename();
+    ++compared;
+  }
+  EXPECT_GE(compared, 3);
+}
+
 // SIGINT: the run stops at the next chunk, closes run.h5 and the movie valid, and summary.json says
 // it was interrupted and when.
 TEST(CliFiles, InterruptStopsCleanlyWithValidFiles) {
