@@ -49,8 +49,9 @@ TrackerConfig flow_wave_config(const WaveScales& s) {
   // A trace in the speckle is a front only when it is long and clean: 20 detections at 5 scales over 30
   // bins with a speed of 5 standard errors. With the static defaults (6 detections at 4 scales over 4
   // bins) the default scene's flowing zone gave 139 "fronts" at 30–240 m/s around a global 84 m/s,
-  // most of them on no trace a person sees; with 12 over 15 bins, 55; with these, 17 at 73–129 m/s,
-  // each on a visible trace of the anomaly (docs/analysis.md).
+  // most of them on no trace a person sees; with 12 over 15 bins, 55; with these, 17 at 73–129 m/s.
+  // Even these are not all on the dominant traces (several cross them more steeply), which is why the
+  // flow waves' speed comes from the whole-field estimators and not from the fronts (docs/analysis.md).
   t.threshold = 5;
   t.min_points = 20;
   t.min_span_bins = 30;
