@@ -10,7 +10,6 @@ struct Checkpoint {
   std::int64_t step = 0;
   double time_s = 0.0;
   bool outlet_open = false;
-  int phase = 0;                 // protocol phase (0 settle, 1 drain, 2 done)
   std::uint64_t rng_state = 0;   // state of the engine's random generator
   // Per particle still in the silo, sorted by tag.
   std::vector<std::int32_t> tag;

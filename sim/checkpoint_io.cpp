@@ -9,7 +9,7 @@
 namespace silo::sim {
 namespace {
 
-constexpr std::uint64_t kMagic = 0x73696c6f63703031ULL;  // "silocp01"
+constexpr std::uint64_t kMagic = 0x73696c6f63703032ULL;  // "silocp02" (01 had an unused protocol phase after the outlet flag)
 
 template <class T>
 void put(std::ofstream& f, const T& v) { f.write(reinterpret_cast<const char*>(&v), sizeof v); }
@@ -48,7 +48,6 @@ void write_checkpoint_binary(const std::string& path, const Checkpoint& cp) {
     put(f, cp.step);
     put(f, cp.time_s);
     put(f, static_cast<std::uint8_t>(cp.outlet_open));
-    put(f, cp.phase);
     put(f, cp.rng_state);
     Checkpoint& c = const_cast<Checkpoint&>(cp);
     each_vector(c, [&](auto& v) { put_vec(f, v); });
@@ -66,7 +65,7 @@ bool read_checkpoint_binary(const std::string& path, Checkpoint& cp) {
   std::uint64_t magic = 0;
   std::uint8_t open = 0;
   if (!get(f, magic) || magic != kMagic) return false;
-  if (!get(f, cp.step) || !get(f, cp.time_s) || !get(f, open) || !get(f, cp.phase) || !get(f, cp.rng_state)) return false;
+  if (!get(f, cp.step) || !get(f, cp.time_s) || !get(f, open) || !get(f, cp.rng_state)) return false;
   cp.outlet_open = open != 0;
   bool ok = true;
   each_vector(cp, [&](auto& v) { ok = ok && get_vec(f, v, file_size); });

@@ -302,7 +302,6 @@ sim::Checkpoint StoreReader::read_checkpoint() const {
   c.step = integer_or(require("step"), 0);
   c.time_s = number_or(require("time_s"), 0.0);
   c.outlet_open = integer_or(require("outlet_open"), 0) != 0;
-  c.phase = static_cast<int>(integer_or(require("phase"), 0));
   {
     // The RNG state is a full uint64: read it as such (AttributeValue holds int64 only).
     if (H5Aexists(g.get(), "rng_state") <= 0)

@@ -298,7 +298,6 @@ struct StoreWriter::Impl {
     h5::write_attribute(g.get(), {"step", c.step});
     h5::write_attribute(g.get(), {"time_s", c.time_s});
     h5::write_attribute(g.get(), {"outlet_open", std::int64_t{c.outlet_open ? 1 : 0}});
-    h5::write_attribute(g.get(), {"phase", std::int64_t{c.phase}});
     write_u64_attribute(g.get(), "rng_state", c.rng_state);
     h5::write_attribute(g.get(), {"spacetime_columns", sc.spacetime_columns});
     h5::write_attribute(g.get(), {"exits", sc.exits});

@@ -77,7 +77,6 @@ sim::Checkpoint make_checkpoint(std::size_t n, std::size_t pairs, std::size_t ex
   c.step = 1234567890123LL + static_cast<std::int64_t>(seed);
   c.time_s = 0.1 + 0.2;  // 0.30000000000000004: not representable in decimal exactly
   c.outlet_open = true;
-  c.phase = 1;
   c.rng_state = std::numeric_limits<std::uint64_t>::max() - seed;  // needs the full unsigned range
   c.tag = awkward_ints(n, seed);
   std::uint64_t k = seed * 100;
@@ -97,7 +96,6 @@ std::string checkpoint_difference(const sim::Checkpoint& a, const sim::Checkpoin
   if (a.step != b.step) return "step";
   if (std::bit_cast<std::uint64_t>(a.time_s) != std::bit_cast<std::uint64_t>(b.time_s)) return "time_s";
   if (a.outlet_open != b.outlet_open) return "outlet_open";
-  if (a.phase != b.phase) return "phase";
   if (a.rng_state != b.rng_state) return "rng_state";
   if (a.tag != b.tag) return "tag";
   if (a.pair_tag_a != b.pair_tag_a) return "pair_tag_a";
