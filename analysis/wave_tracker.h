@@ -45,8 +45,6 @@ class WaveTracker {
   WaveReport report() const;
   // Bin centres.
   const std::vector<double>& heights_m() const { return heights_m_; }
-  // The most recent normalised-anomaly column (for display), empty before the first column.
-  const std::vector<double>& last_normalised() const { return z_; }
   // Columns taken so far.
   std::int64_t columns() const { return columns_; }
 
