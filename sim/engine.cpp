@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 
 #include "sim/init_particles.h"
@@ -45,6 +46,16 @@ Engine::Engine(const SimConfig& cfg, const Checkpoint& cp) : cfg_(cfg) {
   time_ = cp.time_s;
   rng_state_ = cp.rng_state;
   const std::size_t n = cp.tag.size();
+  // The kernels use one radius and one mass (the scene's d/2): a checkpoint of other radii is refused.
+  const double r0 = cfg_.radius_m();
+  for (std::size_t k = 0; k < n && k < cp.radius.size(); ++k)
+    if (!(std::abs(cp.radius[k] - r0) <= 1e-12 * r0)) {
+      char msg[256];
+      std::snprintf(msg, sizeof msg,
+                    "checkpoint: particle %lld has radius %.17g m but the scene's is %.17g m (d/2); the engine uses one radius and one mass",
+                    static_cast<long long>(cp.tag[k]), cp.radius[k], r0);
+      throw SimError(msg);
+    }
   p_.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     p_.tag[k] = cp.tag[k];

@@ -68,3 +68,24 @@ TEST(Determinism, CheckpointResumeGivesTheSameState) {
 
 }  // namespace
 }  // namespace silo::sim
+
+namespace silo::sim {
+namespace {
+// The kernels use one radius and one mass: a checkpoint whose particle has another radius is refused
+// with the particle named, and the unchanged checkpoint loads.
+TEST(Checkpoint, AnotherRadiusIsRefusedWithTheParticleNamed) {
+  SimConfig c = testing::small_silo_config();
+  c.count = 50;
+  Engine a(c);
+  Checkpoint cp = a.checkpoint();
+  EXPECT_NO_THROW(Engine(c, cp));
+  cp.radius[7] *= 1.1;
+  try {
+    Engine b(c, cp);
+    FAIL() << "a checkpoint with another radius was accepted";
+  } catch (const SimError& e) {
+    EXPECT_NE(std::string(e.what()).find("particle " + std::to_string(cp.tag[7])), std::string::npos) << e.what();
+  }
+}
+}  // namespace
+}  // namespace silo::sim
