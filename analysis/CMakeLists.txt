@@ -21,6 +21,7 @@ add_library(silo_analysis STATIC
   slant_stack.cpp
   spacetime.cpp
   track_linker.cpp
+  wave_beam.cpp
   wave_tracker.cpp
   welch_spectrum.cpp
 )

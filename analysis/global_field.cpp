@@ -21,6 +21,7 @@ bool GlobalField::push(const std::vector<double>& vy, const std::vector<double>&
     mask_.update(vy, w_out);
     z_out.assign(z_tracker.begin(), z_tracker.end());
     out_a_.assign(a_tracker.begin(), a_tracker.end());
+    out_vy_.assign(vy.begin(), vy.end());
   } else {
     if (!baseline_->push(vy, delayed_, base_, residual_)) return false;
     anomaly_.update(residual_, out_a_, z_out);

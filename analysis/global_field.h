@@ -37,6 +37,8 @@ class GlobalField {
             std::vector<double>& weight_out);
   // The anomaly r (m/s) of the latest output column (the tracker's a when detrending is off).
   const std::vector<double>& residual_m_per_s() const { return out_a_; }
+  // The raw vy of the latest output column (delayed with it).
+  const std::vector<double>& vy_m_per_s() const { return baseline_ ? delayed_ : out_vy_; }
   // Columns of delay (0 when detrending is off).
   int delay() const { return baseline_ ? baseline_->delay() : 0; }
 
@@ -48,7 +50,7 @@ class GlobalField {
   std::unique_ptr<CentredBaseline> baseline_;  // null when off
   AnomalyFilter anomaly_;
   FlowMask mask_;
-  std::vector<double> delayed_, base_, residual_, out_a_;
+  std::vector<double> delayed_, base_, residual_, out_a_, out_vy_;
   long long outputs_ = 0;
 };
 

@@ -66,6 +66,7 @@ nlohmann::json to_json(const WaveReport& r, bool with_trajectories) {
   put_measured(j, "frequency", "hz", r.frequency_hz);
   put_measured(j, "passage_frequency", "hz", r.passage_frequency_hz);
   put_measured(j, "spectral_frequency", "hz", r.spectral_frequency_hz);
+  if (r.kind == "flow") j["beam_reference_heights"] = r.beam_reference_heights;
   j["reference_height_m"] = num(r.reference_height_m);
   put_measured(j, "wavelength", "m", r.wavelength_m);
   put_measured(j, "spacing_wavelength", "m", r.spacing_wavelength_m);

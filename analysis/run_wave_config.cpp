@@ -56,6 +56,7 @@ TrackerConfig flow_wave_config(const WaveScales& s) {
   t.min_points = 20;
   t.min_span_bins = 30;
   t.min_speed_significance = 5;
+  t.beam_frequency = true;
   return t;
 }
 

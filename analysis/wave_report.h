@@ -96,8 +96,9 @@ struct WaveReport {
   double speed_over_c0 = kNaN;             // c / c0 with c0 = TrackerConfig::expected_speed_m_per_s (NaN if either is unknown)
   // Frequency and wavelength.
   double reference_height_m = kNaN;        // height at which front passages are counted
-  Measured passage_frequency_hz;           // fronts per second passing the reference height
-  Measured spectral_frequency_hz;          // peak of the anomaly's power spectrum
+  Measured passage_frequency_hz;           // fronts per second passing the reference height (flow: bands per second in the beams, wave_beam.h)
+  Measured spectral_frequency_hz;          // peak of the anomaly's power spectrum (flow: of the beams)
+  int beam_reference_heights = 0;          // flow: beams the two frequency estimators read
   Measured frequency_hz;                   // the run's frequency (passage if resolved, else spectral)
   Measured wavelength_m;                   // λ = c / f with propagated error
   Measured spacing_wavelength_m;           // mean height spacing of coexisting consecutive fronts
@@ -177,7 +178,11 @@ struct TrackerConfig {
   // waves are traces in speckle that the slant stack and the lag correlation see but no single track follows).
   bool speed_needs_fronts = true;
   // Frequency.
-  int min_fronts_for_frequency = 3;        // passages needed for a passage frequency
+  int min_fronts_for_frequency = 3;
+  // Measure the frequency on beams of raw vy stacked along the measured speed (wave_beam.h) instead of
+  // from the fronts' passages and the anomaly's Welch spectrum; both beam estimators must then agree.
+  // On for the flowing column (run_wave_config.h), whose fronts one by one are speckle.
+  bool beam_frequency = false;        // passages needed for a passage frequency
   // Optional hint, e.g. the scene's c0 = sqrt(E/ρ): only used to warn when it exceeds the trackable speed.
   double expected_speed_m_per_s = kNaN;
 };

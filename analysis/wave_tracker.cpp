@@ -48,6 +48,7 @@ WaveTracker::WaveTracker(std::vector<double> heights_m, TrackerConfig config)
   if (cfg_.region == FieldRegion::Static && cfg_.causal_speed_m_per_s > 0 && cfg_.detrend_half_window_samples > 0)
     first_arrival_ = std::make_unique<FirstArrival>(heights_m_, cfg_.causal_origin_height_m, cfg_.causal_origin_time_s,
                                                     cfg_.causal_speed_m_per_s, cfg_.min_amplitude_m_per_s);
+  if (cfg_.beam_frequency) beam_ = std::make_unique<BeamHistory>(heights_m_.size());
 }
 
 void WaveTracker::add_column(const Column& column) { add_column(column.time_s, column.vy_m_per_s); }
@@ -69,6 +70,7 @@ void WaveTracker::add_column(double time_s, std::span<const double> vy) {
   // With track_global_field the fronts are found in the same (delayed) field the estimators read.
   if (cfg_.track_global_field) track(column_time_s, zc_, global_.residual_m_per_s());
   if (first_arrival_) first_arrival_->add(column_time_s, global_.residual_m_per_s());
+  if (beam_) beam_->add(global_.vy_m_per_s(), weight_);
   ring_->push(zc_);
   weight_ring_->push(weight_);
   stack_->add(*ring_, *weight_ring_);
@@ -94,6 +96,62 @@ void WaveTracker::track(double time_s, const std::vector<double>& z, const std::
 std::vector<LiveFront> WaveTracker::live_fronts() const { return linker_.live_fronts(); }
 
 double WaveTracker::sample_interval() const { return intervals_.empty() ? kNaN : median_of(intervals_); }
+
+void WaveTracker::frequency_from_beams(WaveReport& r) const {
+  // Beams of raw vy along the measured speed (wave_beam.h); a frequency only when the passages and the
+  // spectrum agree, |f1 − f2| ≤ 2 sqrt(σ1² + σ2²), with half their difference added to the error as for
+  // the speed.
+  if (!r.speed_m_per_s.resolved) {
+    const std::string why = "the beams need the wave speed (" + r.speed_m_per_s.reason + ")";
+    r.passage_frequency_hz = r.spectral_frequency_hz = r.frequency_hz = Measured::unresolved(why);
+    return;
+  }
+  const double dt = r.sample_interval_s;
+  const BeamFrequency b = beam_->measure(r.speed_m_per_s.value * dt / bin_m_, dt);
+  r.passage_frequency_hz = b.passages_hz;
+  r.spectral_frequency_hz = b.autocorrelation_hz;
+  r.beam_reference_heights = b.reference_heights;
+  r.frequency_hz = combine_frequencies(r.passage_frequency_hz, r.spectral_frequency_hz);
+  if (!r.frequency_hz.resolved) r.notes.push_back("frequency unresolved: " + r.frequency_hz.reason);
+  r.notes.push_back("frequency from " + std::to_string(b.reference_heights) + " beams of vy along c over a " + fmt(b.record_s) +
+                    " s record: passages need 3 bands at a height (2 periods), the spectrum 3 periods in the record");
+}
+
+void WaveTracker::frequency_from_fronts(WaveReport& r, const std::vector<const Front*>& dom, bool global_ok,
+                                        const std::string& no_front_reason) const {
+  const double dt = r.sample_interval_s;
+  if (!global_ok) {
+    r.passage_frequency_hz = r.spectral_frequency_hz = Measured::unresolved(no_front_reason);
+  } else {
+    r.passage_frequency_hz = dom.empty() ? Measured::unresolved(no_front_reason)
+                                         : passage_frequency(dom, r.reference_height_m, dt, cfg_.min_fronts_for_frequency);
+    if (dom.size() < 2 && cfg_.speed_needs_fronts) {
+      r.spectral_frequency_hz = Measured::unresolved("spectral frequency: needs at least two fronts");
+    } else {
+      const Measured f = spectrum_->estimate_cycles_per_sample();
+      r.spectral_frequency_hz = f.resolved ? Measured::of(f.value / dt, f.error / dt) : f;
+    }
+  }
+  // The frequency: where both the passages and the spectrum resolve one, only if they agree,
+  // |f1 − f2| ≤ 2 sqrt(σ1² + σ2²) (then their inverse-variance mean); else the one that resolved.
+  const Measured& fp = r.passage_frequency_hz;
+  const Measured& fs = r.spectral_frequency_hz;
+  if (fp.resolved && fs.resolved) {
+    if (std::abs(fp.value - fs.value) <= 2.0 * std::hypot(fp.error, fs.error)) {
+      const double wp = 1.0 / (fp.error * fp.error), ws = 1.0 / (fs.error * fs.error);
+      r.frequency_hz = Measured::of((wp * fp.value + ws * fs.value) / (wp + ws), 1.0 / std::sqrt(wp + ws));
+    } else {
+      r.frequency_hz = Measured::unresolved("estimators disagree (passages " + fmt(fp.value) + " ± " + fmt(fp.error) +
+                                            " Hz vs spectrum " + fmt(fs.value) + " ± " + fmt(fs.error) + " Hz)");
+      r.notes.push_back("frequency unresolved: " + r.frequency_hz.reason);
+    }
+  } else {
+    r.frequency_hz = fp.resolved ? fp : fs;
+    if (fp.resolved && !fs.resolved)
+      r.notes.push_back("frequency from passages only: the spectrum needs " + std::to_string(cfg_.fft_size) +
+                        " samples (" + fmt(cfg_.fft_size * dt) + " s) and a clear peak (" + fs.reason + ")");
+  }
+}
 
 WaveReport WaveTracker::report() const {
   WaveReport r;
@@ -190,36 +248,10 @@ WaveReport WaveTracker::report() const {
 
   // Frequency and wavelength from the dominant fronts.
   r.reference_height_m = reference_height(dom, heights_m_);
-  if (!global_ok) {
-    r.passage_frequency_hz = r.spectral_frequency_hz = Measured::unresolved(no_front_reason);
+  if (beam_) {
+    frequency_from_beams(r);
   } else {
-    r.passage_frequency_hz = dom.empty() ? Measured::unresolved(no_front_reason)
-                                         : passage_frequency(dom, r.reference_height_m, dt, cfg_.min_fronts_for_frequency);
-    if (dom.size() < 2 && cfg_.speed_needs_fronts) {
-      r.spectral_frequency_hz = Measured::unresolved("spectral frequency: needs at least two fronts");
-    } else {
-      const Measured f = spectrum_->estimate_cycles_per_sample();
-      r.spectral_frequency_hz = f.resolved ? Measured::of(f.value / dt, f.error / dt) : f;
-    }
-  }
-  // The frequency: where both the passages and the spectrum resolve one, only if they agree,
-  // |f1 − f2| ≤ 2 sqrt(σ1² + σ2²) (then their inverse-variance mean); else the one that resolved.
-  const Measured& fp = r.passage_frequency_hz;
-  const Measured& fs = r.spectral_frequency_hz;
-  if (fp.resolved && fs.resolved) {
-    if (std::abs(fp.value - fs.value) <= 2.0 * std::hypot(fp.error, fs.error)) {
-      const double wp = 1.0 / (fp.error * fp.error), ws = 1.0 / (fs.error * fs.error);
-      r.frequency_hz = Measured::of((wp * fp.value + ws * fs.value) / (wp + ws), 1.0 / std::sqrt(wp + ws));
-    } else {
-      r.frequency_hz = Measured::unresolved("estimators disagree (passages " + fmt(fp.value) + " ± " + fmt(fp.error) +
-                                            " Hz vs spectrum " + fmt(fs.value) + " ± " + fmt(fs.error) + " Hz)");
-      r.notes.push_back("frequency unresolved: " + r.frequency_hz.reason);
-    }
-  } else {
-    r.frequency_hz = fp.resolved ? fp : fs;
-    if (fp.resolved && !fs.resolved)
-      r.notes.push_back("frequency from passages only: the spectrum needs " + std::to_string(cfg_.fft_size) +
-                        " samples (" + fmt(cfg_.fft_size * dt) + " s) and a clear peak (" + fs.reason + ")");
+    frequency_from_fronts(r, dom, global_ok, no_front_reason);
   }
   if (r.speed_m_per_s.resolved && r.frequency_hz.resolved) {
     // λ = c / f,  σ_λ = λ sqrt((σ_c/c)² + (σ_f/f)²).

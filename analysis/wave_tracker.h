@@ -25,6 +25,7 @@
 #include "analysis/slant_stack.h"
 #include "analysis/spacetime.h"
 #include "analysis/track_linker.h"
+#include "analysis/wave_beam.h"
 #include "analysis/wave_report.h"
 #include "analysis/welch_spectrum.h"
 
@@ -51,6 +52,11 @@ class WaveTracker {
  private:
   double sample_interval() const;
   void track(double time_s, const std::vector<double>& z, const std::vector<double>& a);
+  // The report's passage, spectral and combined frequency: from beams (TrackerConfig::beam_frequency)
+  // or from the dominant fronts and the anomaly's Welch spectrum.
+  void frequency_from_beams(WaveReport& r) const;
+  void frequency_from_fronts(WaveReport& r, const std::vector<const Front*>& dom, bool global_ok,
+                             const std::string& no_front_reason) const;
   TrackerConfig cfg_;
   std::vector<double> heights_m_;
   double bin_m_;
@@ -61,6 +67,7 @@ class WaveTracker {
   std::unique_ptr<WelchSpectrum> spectrum_;
   std::unique_ptr<ColumnRing> ring_, weight_ring_;
   std::unique_ptr<FirstArrival> first_arrival_;  // the static region's opening front (null elsewhere)
+  std::unique_ptr<BeamHistory> beam_;            // the flowing column's raw vy for the beam frequency (null elsewhere)
   GlobalField global_;
   std::vector<double> a_, z_, vy_, zc_, weight_;
   std::vector<double> intervals_;

@@ -9,6 +9,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -19,6 +21,7 @@
 #include "analysis/json.h"
 #include "analysis/wave_tracker.h"
 #include "app/commands.h"
+#include "app/replicas.h"
 #include "app/sampling.h"
 #include "app/scene_file.h"
 #include "app/store/analysis_bridge.h"
@@ -84,26 +87,37 @@ Scene analysis_scene(const store::StoreReader& reader, const AnalyzeOptions& o, 
   return scene;
 }
 
-}  // namespace
+// The analysis of one file: what `silo analyze FILE --json` prints (and the reports, for the text).
+struct FileAnalysis {
+  nlohmann::json json;
+  analysis::WaveReport waves, waves_static;
+  analysis::RateFit rate;
+  std::size_t discharged = 0, columns = 0, heights = 0;
+  std::string warning;
+  std::vector<std::string> notes;
+  Scene scene;
+};
 
-int analyze_command(const GlobalOptions&, const AnalyzeOptions& o) {
+FileAnalysis analyze_file(const AnalyzeOptions& o) {
+  FileAnalysis a;
   const std::string& file = o.file;
-  const bool json = o.json;
   store::StoreReader reader(file);  // StoreError names the file and what is missing
   store::SpacetimeData data = reader.read_spacetime();
-  const std::string warning = data.warning;
+  a.warning = data.warning;
   const analysis::SpacetimeField field = store::to_field(std::move(data));
+  a.columns = field.n_times();
+  a.heights = field.n_heights();
   // The real run's tracker settings, for the file's scene or the one the options describe: both kinds
   // of wave, as silo run measures them (the flow waves "waves" and the static front "waves_static").
-  std::vector<std::string> notes;
-  const Scene scene = analysis_scene(reader, o, notes);
-  const analysis::WaveReport waves = analysis::analyze_spacetime(field, flow_wave_config(scene));
-  const analysis::WaveReport waves_static = analysis::analyze_spacetime(field, static_front_config(scene));
-  nlohmann::json j;
+  a.scene = analysis_scene(reader, o, a.notes);
+  const Scene& scene = a.scene;
+  a.waves = analysis::analyze_spacetime(field, flow_wave_config(scene));
+  a.waves_static = analysis::analyze_spacetime(field, static_front_config(scene));
+  nlohmann::json& j = a.json;
   j["file"] = file;
   j["spacetime"] = {{"columns", field.n_times()}, {"heights", field.n_heights()}};
-  if (!warning.empty()) j["warning"] = warning;
-  if (!notes.empty()) j["notes"] = notes;
+  if (!a.warning.empty()) j["warning"] = a.warning;
+  if (!a.notes.empty()) j["notes"] = a.notes;
   j["scene_values"] = {{"youngs_modulus_pa", scene.sim.youngs_modulus_pa},
                        {"gravity_g", scene.sim.gravity_g},
                        {"diameter_m", scene.sim.diameter_m},
@@ -112,16 +126,33 @@ int analyze_command(const GlobalOptions&, const AnalyzeOptions& o) {
                        {"from", reader.written_by_silo() && !reader.read_scene_attributes().empty()
                                     ? "the file's /scene"
                                     : "the built-in default scene and the command line"}};
-  j["waves"] = analysis::to_json(waves);
-  j["waves_static"] = analysis::to_json(waves_static);
+  j["waves"] = analysis::to_json(a.waves);
+  j["waves_static"] = analysis::to_json(a.waves_static);
   const store::ExitRecords exits = reader.read_exits();
-  analysis::RateFit rate;
+  a.discharged = exits.time_s.size();
   if (!exits.time_s.empty()) {
-    rate = analysis::fit_discharge(exits.time_s, 0.0);
-    j["discharge"] = analysis::to_json(rate);
+    a.rate = analysis::fit_discharge(exits.time_s, 0.0);
+    j["discharge"] = analysis::to_json(a.rate);
     j["particles_discharged"] = exits.time_s.size();
   }
   j["derived"] = analysis::to_json(analysis::derived(scene.sim));
+  return a;
+}
+
+}  // namespace
+
+int analyze_command(const GlobalOptions& g, const AnalyzeOptions& o) {
+  if (std::filesystem::is_directory(o.file)) return reanalyze_replicas_command(g, o);
+  const FileAnalysis a = analyze_file(o);
+  const std::string& file = o.file;
+  const bool json = o.json;
+  const auto& j = a.json;
+  const auto& waves = a.waves;
+  const auto& waves_static = a.waves_static;
+  const auto& rate = a.rate;
+  const auto& notes = a.notes;
+  const auto& warning = a.warning;
+  const Scene& scene = a.scene;
   if (json) {
     std::cout << j.dump(2) << std::endl;
     return 0;
@@ -132,7 +163,7 @@ int analyze_command(const GlobalOptions&, const AnalyzeOptions& o) {
     else std::snprintf(b, sizeof b, "unresolved (%s)", x.reason.c_str());
     return std::string(b);
   };
-  std::printf("silo analyze %s: %zu columns x %zu heights\n", file.c_str(), field.n_times(), field.n_heights());
+  std::printf("silo analyze %s: %zu columns x %zu heights\n", file.c_str(), a.columns, a.heights);
   if (!warning.empty()) std::printf("  warning: %s\n", warning.c_str());
   for (const std::string& n : notes) std::printf("  note: %s\n", n.c_str());
   {
@@ -153,10 +184,59 @@ int analyze_command(const GlobalOptions&, const AnalyzeOptions& o) {
       std::printf("    opening front (first arrivals at %lld heights): %s\n", static_cast<long long>(w->first_arrival_heights),
                   m(w->first_arrival_speed_m_per_s, "m/s").c_str());
   }
-  if (!exits.time_s.empty())
-    std::printf("  discharge:   %zu particles; rate %s\n", exits.time_s.size(),
+  if (a.discharged > 0)
+    std::printf("  discharge:   %zu particles; rate %s\n", a.discharged,
                 rate.valid ? (std::to_string(rate.rate_per_s) + " +- " + std::to_string(rate.rate_err_per_s) + " /s").c_str()
                            : ("unresolved (" + rate.reason + ")").c_str());
+  return 0;
+}
+
+int reanalyze_replicas_command(const GlobalOptions& g, const AnalyzeOptions& o) {
+  // DIR/replicas.json lists the replicas; each one's run.h5 is analysed again and its waves replace those
+  // of its summary.json (in memory only: the run's own files are not touched), and the replica statistics
+  // are computed again, into DIR/replicas_reanalyzed.json (the analysis changed, not the runs).
+  const std::filesystem::path dir(o.file);
+  const std::filesystem::path index = dir / "replicas.json";
+  if (!std::filesystem::exists(index))
+    throw std::runtime_error(o.file + " is a directory without replicas.json: give a run.h5, or the output folder of silo run --replicas");
+  std::ifstream f(index);
+  const nlohmann::json rep = nlohmann::json::parse(f);
+  std::vector<nlohmann::json> summaries;
+  std::vector<std::uint64_t> seeds;
+  for (const nlohmann::json& run : rep.value("runs", nlohmann::json::array())) {
+    const std::filesystem::path rdir = dir / run.value("dir", "");
+    const std::filesystem::path summary_path = rdir / "summary.json", h5 = rdir / "run.h5";
+    if (run.value("exit_code", 1) != 0 || !std::filesystem::exists(summary_path) || !std::filesystem::exists(h5)) {
+      if (!g.quiet) std::fprintf(stderr, "replicas: %s skipped (not completed, or no run.h5)\n", rdir.string().c_str());
+      continue;
+    }
+    std::ifstream sf(summary_path);
+    nlohmann::json s = nlohmann::json::parse(sf);
+    AnalyzeOptions ro = o;
+    ro.file = h5.string();
+    if (!g.quiet) std::fprintf(stderr, "replicas: analysing %s\n", ro.file.c_str());
+    const FileAnalysis a = analyze_file(ro);
+    s["waves"] = a.json["waves"];
+    s["waves_static"] = a.json["waves_static"];
+    summaries.push_back(std::move(s));
+    seeds.push_back(run.value("seed", std::uint64_t{0}));
+  }
+  nlohmann::json agg = aggregate_replicas(summaries, seeds);
+  agg["scene"] = rep.value("scene", "");
+  agg["reanalyzed_from"] = index.string();
+  agg["replicas_reanalyzed"] = summaries.size();
+  const std::string out = (dir / "replicas_reanalyzed.json").string();
+  {
+    std::ofstream w(out + ".partial");
+    w << agg.dump(2) << "\n";
+  }
+  std::filesystem::rename(out + ".partial", out);
+  if (o.json) {
+    std::cout << agg.dump(2) << std::endl;
+  } else {
+    std::printf("silo analyze %s: %zu replicas analysed again -> %s\n", o.file.c_str(), summaries.size(), out.c_str());
+    print_replica_table(agg, summaries.size());
+  }
   return 0;
 }
 

@@ -55,6 +55,9 @@ int run_command(const GlobalOptions& g, const RunOptions& o);
 int bench_command(const GlobalOptions& g, const BenchOptions& o);
 int accuracy_command(const GlobalOptions& g, const AccuracyOptions& o);
 int analyze_command(const GlobalOptions& g, const AnalyzeOptions& o);
+// silo analyze DIR (the output folder of silo run --replicas): every replica's run.h5 analysed again and
+// the replica statistics computed again, into DIR/replicas_reanalyzed.json.
+int reanalyze_replicas_command(const GlobalOptions& g, const AnalyzeOptions& o);
 int render_command(const GlobalOptions& g, const std::string& file, const std::string& out);
 int gui_command(const GlobalOptions& g, const std::string& scene, const std::vector<std::string>& sets,
                 const std::string& script = "");

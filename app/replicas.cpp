@@ -275,6 +275,20 @@ std::string seconds(double s) {
 
 }  // namespace
 
+void print_replica_table(const nlohmann::json& agg, std::size_t n_summaries) {
+  for (const Quantity& quantity : kQuantities) {
+    const nlohmann::json& q = agg["quantities"][quantity.name];
+    auto d = [&](const char* key) { return q[key].is_number() ? q[key].get<double>() : kNaN; };
+    if (q["n_resolved"].get<int>() == 0) {
+      std::printf("  %-21s unresolved in every replica\n", quantity.label);
+      continue;
+    }
+    std::printf("  %-21s mean %.4g %s, spread %.2g, sem %.2g, mean reported error %.2g (%d of %zu resolved)\n      %s\n",
+                quantity.label, d("mean"), quantity.unit, d("spread"), d("sem"), d("mean_reported_err"),
+                q["n_resolved"].get<int>(), n_summaries, q["verdict"].get<std::string>().c_str());
+  }
+}
+
 int replicas_command(const GlobalOptions& g, const RunOptions& o) {
   if (!o.resume.empty()) throw std::runtime_error("--replicas cannot be combined with --resume (resume each replica's run.h5)");
   if (o.replicas < 2) throw std::runtime_error("--replicas needs N >= 2");
@@ -378,17 +392,7 @@ int replicas_command(const GlobalOptions& g, const RunOptions& o) {
     const nlohmann::json agg = aggregate_replicas(summaries, seeds);
     std::printf("silo run --replicas %d: %s -> %s/replicas.json (%zu of %d replicas %s)\n", n, scene.name.c_str(),
                 o.out.c_str(), summaries.size(), n, status.c_str());
-    for (const Quantity& quantity : kQuantities) {
-      const nlohmann::json& q = agg["quantities"][quantity.name];
-      auto d = [&](const char* key) { return q[key].is_number() ? q[key].get<double>() : kNaN; };
-      if (q["n_resolved"].get<int>() == 0) {
-        std::printf("  %-21s unresolved in every replica\n", quantity.label);
-        continue;
-      }
-      std::printf("  %-21s mean %.4g %s, spread %.2g, sem %.2g, mean reported error %.2g (%d of %zu resolved)\n      %s\n",
-                  quantity.label, d("mean"), quantity.unit, d("spread"), d("sem"), d("mean_reported_err"),
-                  q["n_resolved"].get<int>(), summaries.size(), q["verdict"].get<std::string>().c_str());
-    }
+    print_replica_table(agg, summaries.size());
   }
   if (interrupted) return 130;
   return failed ? 3 : 0;

@@ -63,6 +63,9 @@ double chi2_quantile_upper(double p, int dof);
 // the aggregate: { quantities: { name: { mean, spread, sem, values: [...], chi2, ... } } }.
 nlohmann::json aggregate_replicas(const std::vector<nlohmann::json>& summaries, const std::vector<std::uint64_t>& seeds);
 
+// The per-quantity lines of the replica statistics (stdout).
+void print_replica_table(const nlohmann::json& aggregate, std::size_t n_summaries);
+
 // silo run --replicas N (N ≥ 2): runs the replicas one after the other and writes OUT/replicas.json.
 int replicas_command(const GlobalOptions& g, const RunOptions& o);
 

@@ -4,6 +4,7 @@ add_executable(silo_analysis_tests
   test_wave_tracker.cpp
   test_flow_mask.cpp
   test_run_wave_config.cpp
+  test_wave_beam.cpp
   test_fits.cpp
   test_packing.cpp
 )

@@ -120,6 +120,16 @@ TEST(RealRunWaves, FlowWavesAreMeasuredInsideTheFlowingColumn) {
   EXPECT_NEAR(w.lag_speed_m_per_s.value / 120.0, 1.0, 0.05) << w.lag_speed_m_per_s.value;
   ASSERT_TRUE(w.speed_m_per_s.resolved) << w.speed_m_per_s.reason;
   EXPECT_TRUE(w.estimators_agree);
+  // The frequency from beams along that speed: passages and autocorrelation each give 1/T = 5 Hz within
+  // 5 %, and agree.
+  ASSERT_TRUE(w.passage_frequency_hz.resolved) << w.passage_frequency_hz.reason;
+  ASSERT_TRUE(w.spectral_frequency_hz.resolved) << w.spectral_frequency_hz.reason;
+  EXPECT_NEAR(w.passage_frequency_hz.value / 5.0, 1.0, 0.05) << w.passage_frequency_hz.value;
+  EXPECT_NEAR(w.spectral_frequency_hz.value / 5.0, 1.0, 0.05) << w.spectral_frequency_hz.value;
+  ASSERT_TRUE(w.frequency_hz.resolved) << w.frequency_hz.reason;
+  EXPECT_NEAR(w.frequency_hz.value / 5.0, 1.0, 0.05) << w.frequency_hz.value;
+  ASSERT_TRUE(w.wavelength_m.resolved);
+  EXPECT_NEAR(w.wavelength_m.value / 24.0, 1.0, 0.08) << w.wavelength_m.value;
   const WaveReport s = analyze_spacetime(f, static_front_config(scales()));
   EXPECT_EQ(s.kind, "static_front");
   EXPECT_FALSE(s.speed_m_per_s.resolved);
