@@ -107,6 +107,28 @@ TEST(ReplicasCli, ThreeReplicasAndTheirAggregate) {
   EXPECT_EQ(d["dof"], 2);
   EXPECT_EQ(d["errors_cover_scatter"].get<bool>(), d["p_value"].get<double>() >= 0.05);
   EXPECT_TRUE(q["bulk_volume_fraction"]["chi2"].is_null());  // φ carries no single-run error
+
+  // silo analyze OUT analyses every replica's run.h5 again: with the same analysis, the same values and
+  // statistics, in OUT/replicas_reanalyzed.json, and the runs' own files untouched.
+  const auto before = fs::last_write_time(out + "/replica_1/summary.json");
+  const Result ra = run_silo("analyze " + out);
+  ASSERT_EQ(ra.code, 0) << ra.output;
+  EXPECT_NE(ra.output.find("3 replicas analysed again"), std::string::npos) << ra.output;
+  ASSERT_TRUE(fs::exists(out + "/replicas_reanalyzed.json"));
+  const nlohmann::json b = read_json(out + "/replicas_reanalyzed.json");
+  EXPECT_EQ(b["replicas_reanalyzed"], 3);
+  for (const char* name : {"discharge_rate_per_s", "flow_wave_speed_m_per_s", "flow_wave_frequency_hz",
+                           "static_front_speed_m_per_s", "bulk_volume_fraction"}) {
+    const auto& x = q[name];
+    const auto& y = b["quantities"][name];
+    EXPECT_EQ(y["n_resolved"], x["n_resolved"]) << name;
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(y["values"][k]["value"], x["values"][k]["value"]) << name << " " << k;
+  }
+  EXPECT_EQ(fs::last_write_time(out + "/replica_1/summary.json"), before);
+  // A folder that is not a replica set is refused, saying what it wants.
+  const Result bad = run_silo("analyze " + out + "/replica_0");
+  EXPECT_NE(bad.code, 0);
+  EXPECT_NE(bad.output.find("replicas.json"), std::string::npos) << bad.output;
 }
 
 // Ctrl-C during a replica stops it cleanly (its own summary says so), starts no other, and
