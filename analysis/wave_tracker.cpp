@@ -243,8 +243,9 @@ WaveReport WaveTracker::report() const {
     r.first_arrival_speed_m_per_s = Measured::unresolved("first arrival: measured for the static front only");
   }
   if (cfg_.region == FieldRegion::Flowing && (r.speed_m_per_s.resolved || !dom.empty()))
-    r.notes.push_back("errors are this run's own; replicas of the default scene scatter 1.7x the speed error and 2.2x the "
-                      "frequency error (silo run --replicas N measures the spread; docs/analysis.md)");
+    r.notes.push_back("errors are this run's own; over 5 replicas of the default scene (10 s) the speed and the frequency "
+                      "scattered within them, and 2 of the 5 resolved neither (silo run --replicas N measures the spread; "
+                      "docs/analysis.md)");
 
   // Frequency and wavelength from the dominant fronts.
   r.reference_height_m = reference_height(dom, heights_m_);

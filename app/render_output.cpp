@@ -101,15 +101,34 @@ render::SpacetimeField RenderOutput::panel_field(bool anomaly) const {
 
 // Every front of both reports as drawn: the flow waves' fronts tagged "F", the static front's "S"
 // (the ids of summary.json's "waves" and "waves_static").
-std::vector<render::FrontMark> front_marks(const analysis::RunWaves& w) {
-  std::vector<render::FrontMark> marks = render::to_front_marks(w.flow, "F");
+// A finished flow front is drawn only if its speed is that of the measured waves: within 30 % of the
+// flow waves' speed c, or within two of its own errors of it. The flow tracker follows traces through
+// the speckle, and many of its fronts lie at slopes no trace a person sees has (35–190 m/s beside
+// c = 92 m/s on the paper scene at E = 1e5); drawn, they contradicted the measured c. Live fronts (the
+// tracker's state now) and static fronts are all drawn, and so is every front while c is unresolved.
+// The report keeps every front; the header counts those not drawn.
+static bool drawn(const analysis::Front& f, const analysis::WaveReport& flow) {
+  if (f.live || !flow.speed_m_per_s.resolved) return true;
+  const double c = flow.speed_m_per_s.value;
+  const double err = std::isfinite(f.speed_err_m_per_s) ? f.speed_err_m_per_s : 0.0;
+  return std::abs(f.speed_m_per_s - c) <= std::max(0.3 * c, 2.0 * err);
+}
+
+std::vector<render::FrontMark> front_marks(const analysis::RunWaves& w, int* not_drawn) {
+  std::vector<render::FrontMark> marks;
+  int hidden = 0;
+  for (const analysis::Front& f : w.flow.fronts) {
+    if (drawn(f, w.flow)) marks.push_back(render::to_front_mark(f, "F"));
+    else ++hidden;
+  }
   for (const render::FrontMark& m : render::to_front_marks(w.static_front, "S")) marks.push_back(m);
+  if (not_drawn) *not_drawn = hidden;
   return marks;
 }
 
 void mark_waves(const analysis::RunWaves& now, render::FrameInput* in) {
   render::set_wave_labels(now, &in->labels);
-  in->fronts = front_marks(now);
+  in->fronts = front_marks(now, &in->labels.fronts_not_drawn);
 }
 
 void RenderOutput::consume(const Frame& f, const WaveTrackers& trackers) {
@@ -132,7 +151,7 @@ void RenderOutput::finish(const analysis::RunWaves& report) {
   // Both views of the whole run: raw vy (spacetime.png) and the anomaly (spacetime_anomaly.png).
   render::FrameLabels l = scene_labels(scene_);
   render::set_wave_labels(report, &l);
-  const std::vector<render::FrontMark> marks = front_marks(report);
+  const std::vector<render::FrontMark> marks = front_marks(report, &l.fronts_not_drawn);
   sink_->write_spacetime("spacetime_anomaly.png", panel_field(true), marks, l);
   sink_->finish(panel_field(false), marks, l);
 }

@@ -17,9 +17,10 @@ render::RenderOptions render_options(const Scene& scene);
 double vy_range_m_per_s(const Scene& scene);
 render::FrameLabels scene_labels(const Scene& scene);
 
-// Every front of both reports as drawn: the flow waves' fronts tagged "F", the static front's "S"
-// (the ids of summary.json's "waves" and "waves_static").
-std::vector<render::FrontMark> front_marks(const analysis::RunWaves& w);
+// The fronts of both reports as drawn: the flow waves' fronts tagged "F" (a finished one only if its
+// speed is the measured waves'; *not_drawn counts the others), the static front's "S" (the ids of
+// summary.json's "waves" and "waves_static").
+std::vector<render::FrontMark> front_marks(const analysis::RunWaves& w, int* not_drawn = nullptr);
 // The trackers' state at a frame as every frame shows it (silo run's PNGs and movie, silo gui's window):
 // the running estimates with their errors in the header, the live and the finished fronts of both kinds.
 // `now` is WaveTrackers::report() at that frame.

@@ -251,7 +251,8 @@ std::string speed_line(const FrameLabels& l, const std::vector<FrontMark>& front
   return "flow waves " + format_value_error(l.speed_m_per_s, l.speed_err_m_per_s, "m/s") + ", " +
          format_value_error(l.frequency_hz, l.frequency_err_hz, "Hz") + "   opening front " +
          format_value_error(l.static_speed_m_per_s, l.static_speed_err_m_per_s, "m/s") + "   fronts " +
-         std::to_string(live) + " live / " + std::to_string(fronts.size());
+         std::to_string(live) + " live / " + std::to_string(fronts.size()) +
+         (l.fronts_not_drawn > 0 ? " +" + std::to_string(l.fronts_not_drawn) + " off c" : "");
 }
 
 std::string scene_line(const FrameLabels& l) {

@@ -53,6 +53,7 @@ struct FrameLabels {
   double frequency_err_hz = kNaN;          // its error
   double static_speed_m_per_s = kNaN;      // the opening front's speed from first arrivals (NaN = unresolved)
   double static_speed_err_m_per_s = kNaN;  // its error
+  int fronts_not_drawn = 0;                // finished flow fronts off the measured speed, not drawn (app/render_output.cpp)
   std::string title;                       // optional free text (scene name), shown top left
 };
 
