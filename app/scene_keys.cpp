@@ -1,5 +1,7 @@
 #include "app/scene_keys.h"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -9,6 +11,33 @@
 #include <stdexcept>
 
 namespace silo::app {
+// A text value as a TOML basic string that is also a JSON string: quotes, backslashes and control
+// characters escaped (\", \\, \n, \uXXXX; DEL too, which TOML forbids raw); bytes that are not UTF-8
+// become U+FFFD. summary.json, run.h5's /scene and the scene files written by --dump-scene read it back.
+std::string quote_text(const std::string& value) {
+  std::string q = nlohmann::json(value).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  std::string out;
+  out.reserve(q.size());
+  for (char c : q) {
+    if (c == '\x7f') out += "\\u007f";
+    else out += c;
+  }
+  return out;
+}
+
+std::string unquote_text(const std::string& quoted) {
+  if (quoted.size() >= 2 && quoted.front() == '"' && quoted.back() == '"') {
+    try {
+      const nlohmann::json j = nlohmann::json::parse(quoted);
+      if (j.is_string()) return j.get<std::string>();
+    } catch (const nlohmann::json::exception&) {
+      // written unescaped by an older version: the characters between the quotes, as they are
+    }
+    return quoted.substr(1, quoted.size() - 2);
+  }
+  return quoted;
+}
+
 namespace {
 
 std::string trim(std::string s) {
@@ -107,7 +136,7 @@ template <class Ref>
 SceneKey text(std::string name, std::string help, Ref ref) {
   return {std::move(name), KeyType::Text, std::move(help), {},
           [ref](Scene& s, const std::string& t) { ref(s) = unquote(t); },
-          [ref](const Scene& s) { return "\"" + ref(const_cast<Scene&>(s)) + "\""; },
+          [ref](const Scene& s) { return quote_text(ref(const_cast<Scene&>(s))); },
           [](const Scene&) { return std::nan(""); }};
 }
 

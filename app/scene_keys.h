@@ -12,6 +12,13 @@ namespace silo::app {
 
 enum class KeyType { Real, Integer, Boolean, Text, Choice, RealList };
 
+// A text value as a quoted TOML basic string (also a JSON string): quotes, backslashes and control
+// characters escaped. SceneKey::get() of a text key returns this.
+std::string quote_text(const std::string& value);
+// The value of such a quoted string (escapes decoded); an unquoted text is returned as it is, and a
+// quoted one that does not decode (written unescaped by an older version) loses its quotes only.
+std::string unquote_text(const std::string& quoted);
+
 struct SceneKey {
   std::string name;                       // dotted TOML key, e.g. "particles.youngs_modulus_pa"
   KeyType type;

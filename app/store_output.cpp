@@ -34,6 +34,9 @@ Scene scene_from_attributes(const std::vector<store::Attribute>& attributes, con
       text = k->type == KeyType::Boolean ? (*i ? "true" : "false") : std::to_string(*i);
     } else {
       text = std::get<std::string>(a.value);
+      // Text and choices are stored as quoted TOML strings (quote_text); the setter's own unquoting
+      // (for --set values, which take no escapes) strips exactly one pair of outer quotes.
+      if (k->type == KeyType::Text || k->type == KeyType::Choice) text = "'" + unquote_text(text) + "'";
     }
     k->set(s, text);
   }

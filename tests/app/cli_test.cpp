@@ -36,6 +36,27 @@ TEST(Cli, RunWritesSummaryWithMeasurements) {
   for (const auto& e : fs::directory_iterator(out)) EXPECT_NE(e.path().extension(), ".partial") << e.path();
 }
 
+TEST(Cli, TextKeysWithQuotesAndBackslashesKeepTheRun) {
+  // A name with a quote and a description with backslashes (a Windows path): the run completes, its
+  // summary.json holds them exactly, silo analyze reads the /scene back, and --resume continues it.
+  const std::string out = fresh_dir("cli-text-keys");
+  const std::string sets = " --set 'description=C:\\runs\\a' --set 'name=a\"b' ";
+  const Result r = run_silo("run " + tiny() + sets + "--set protocol.drain_time_s=0.05 --no-render --quiet --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const nlohmann::json j = read_json(out + "/summary.json");
+  EXPECT_EQ(j["status"], "completed");
+  EXPECT_EQ(j["scene"]["name"], "a\"b");
+  EXPECT_EQ(j["scene"]["description"], "C:\\runs\\a");
+  for (const auto& e : fs::directory_iterator(out)) EXPECT_NE(e.path().extension(), ".partial") << e.path();
+  const Result a = run_silo("analyze " + out + "/run.h5 --json");
+  ASSERT_EQ(a.code, 0) << a.output;
+  const Result res = run_silo("run --resume " + out + "/run.h5 --set protocol.drain_time_s=0.1 --no-render --quiet");
+  ASSERT_EQ(res.code, 0) << res.output;
+  const nlohmann::json k = read_json(out + "/summary.json");
+  EXPECT_EQ(k["scene"]["name"], "a\"b");
+  EXPECT_EQ(k["scene"]["description"], "C:\\runs\\a");
+}
+
 TEST(Cli, SecondRunReusesTheSettledPacking) {
   const std::string out = fresh_dir("cli-cache");
   ASSERT_EQ(run_silo("run " + tiny() + " --no-render --quiet --out " + out).code, 0);

@@ -1,6 +1,7 @@
 // Scene files and --set: every parameter reachable, every problem named with file, key, value
 // and what was expected.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -61,6 +62,30 @@ TEST(SceneFile, EveryKeyCanBeSetAndReadBack) {
     ASSERT_NO_THROW(apply_override(s, k.name + "=" + before)) << k.name;
     EXPECT_EQ(k.get(s), before) << k.name;
   }
+}
+
+TEST(SceneFile, TextWithQuotesBackslashesAndControlCharactersRoundTrips) {
+  // A text key's value, written as quote_text does (summary.json, run.h5's /scene), is valid JSON and
+  // decodes to the same bytes: quotes, backslashes, a newline, a tab, NUL and DEL (which TOML forbids
+  // raw and JSON allows: escaped as \u007f).
+  const std::string nasty = std::string("C:\\runs\\a \"quoted\"\n\tend") + '\0' + "\x7f" + "é";
+  const std::string q = quote_text(nasty);
+  EXPECT_EQ(q.find('\n'), std::string::npos) << q;
+  EXPECT_EQ(q.find('\x7f'), std::string::npos) << q;
+  EXPECT_EQ(q.find('\0'), std::string::npos);
+  EXPECT_EQ(nlohmann::json::parse(q).get<std::string>(), nasty);
+  EXPECT_EQ(unquote_text(q), nasty);
+  // An older file's unescaped value that does not decode loses its outer quotes only (one that happens
+  // to decode, like "C:\runs" with its \r, cannot be told apart); an unquoted text is kept as it is.
+  EXPECT_EQ(unquote_text("\"a\"b\""), "a\"b");
+  EXPECT_EQ(unquote_text("plain"), "plain");
+  // Through a scene key: set, get, and the value read back from get() is the value.
+  Scene s = load_scene("");
+  const SceneKey* name = find_key("name");
+  ASSERT_NE(name, nullptr);
+  name->set(s, "a\"b\\c");
+  EXPECT_EQ(s.name, "a\"b\\c");
+  EXPECT_EQ(unquote_text(name->get(s)), "a\"b\\c");
 }
 
 TEST(SceneFile, OverridesAndAliases) {
