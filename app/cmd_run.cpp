@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -59,6 +60,12 @@ struct ResumeState {
   std::string store_path, dir;
 };
 
+}  // namespace
+
+int exit_code_for_stop(int signal) { return signal == SIGTERM ? 143 : 130; }
+
+namespace {
+
 ResumeState read_resume(const RunOptions& o) {
   ResumeState r;
   r.store_path = o.resume;
@@ -97,6 +104,8 @@ int run_command(const GlobalOptions& g, const RunOptions& o) {
   RunRecord rec;
   rec.scene = &scene;
   Prepared prep;
+  // Ctrl-C (or SIGTERM) from here on stops the run cleanly, the settle included.
+  pipeline::install_stop_handlers();
   if (resume) {
     prep.engine = std::make_unique<sim::Engine>(scene.sim, resume->checkpoint);
     rec.resumed_from_step = resume->checkpoint.step;
@@ -104,7 +113,25 @@ int run_command(const GlobalOptions& g, const RunOptions& o) {
     try {
       prep = prepare_settled(scene.sim, progress, !g.no_cache);
     } catch (const sim::SimError& err) {
+      pipeline::uninstall_stop_handlers();
       throw sim::SimError(std::string("while settling: ") + err.what() + time_step_hint(scene.sim));
+    } catch (const SettleInterrupted& stop) {
+      // Nothing drained and nothing cached: a summary that says so, and the signal's exit code.
+      progress.finish();
+      pipeline::uninstall_stop_handlers();
+      rec.interrupted = rec.interrupted_while_settling = true;
+      rec.interrupt_signal = pipeline::stop_signal();
+      rec.steps = stop.settle_steps;
+      rec.simulated_s = 0;
+      rec.wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
+      rec.outputs = out.committed_names();
+      write_summary(out, rec);
+      out.commit_all();
+      if (!g.quiet)
+        std::fprintf(stderr, "silo run: interrupted while settling (%.3g s of settle, %lld steps); nothing was drained "
+                             "or cached -> %s/summary.json\n",
+                     stop.settle_time_s, static_cast<long long>(stop.settle_steps), out.path().c_str());
+      return exit_code_for_stop(rec.interrupt_signal);
     }
   }
   sim::Engine& e = *prep.engine;
@@ -136,7 +163,6 @@ int run_command(const GlobalOptions& g, const RunOptions& o) {
   ConsumerThread consumer_thread(consumer);
   run.add_feed([&](Frame f) { consumer_thread.push(std::move(f)); });
 
-  pipeline::install_stop_handlers();
   std::int64_t last_progress_step = 0;
   auto last_progress = Clock::now();
   run.after_chunk = [&](const InSituRun& r) {
@@ -196,7 +222,7 @@ int run_command(const GlobalOptions& g, const RunOptions& o) {
       std::filesystem::rename(p, p.substr(0, p.size() - suffix.size()));
   }
   if (!rec.error.empty()) return 3;
-  return rec.interrupted ? 130 : 0;
+  return rec.interrupted ? exit_code_for_stop(rec.interrupt_signal) : 0;
 }
 
 }  // namespace silo::app

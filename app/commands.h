@@ -52,6 +52,8 @@ struct AnalyzeOptions {
 };
 
 int run_command(const GlobalOptions& g, const RunOptions& o);
+// The exit code of a run stopped by a signal: 143 for SIGTERM (128 + 15), 130 for SIGINT or a request.
+int exit_code_for_stop(int signal);
 int bench_command(const GlobalOptions& g, const BenchOptions& o);
 int accuracy_command(const GlobalOptions& g, const AccuracyOptions& o);
 int analyze_command(const GlobalOptions& g, const AnalyzeOptions& o);

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include "app/pipeline/signals.h"
 #include "sim/checkpoint_io.h"
 
 namespace silo::app {
@@ -119,6 +120,7 @@ Prepared prepare_settled(const sim::SimConfig& cfg, Progress& progress, bool use
     auto last = t0;
     std::int64_t last_steps = 0;
     out.settle = sim::settle(*out.engine, [&](double t, double ke) {
+      if (pipeline::stop_requested()) throw SettleInterrupted(t, out.engine->step_count());
       const auto now = std::chrono::steady_clock::now();
       const double dt = std::chrono::duration<double>(now - last).count();
       const std::int64_t steps = out.engine->step_count();

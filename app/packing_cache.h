@@ -9,6 +9,7 @@
 #pragma once
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,15 @@ namespace silo::app {
 
 std::string cache_directory();
 std::string settle_key(const sim::SimConfig& cfg);     // hex digest of what settling depends on
+
+// Thrown by prepare_settled when a stop was requested (SIGINT/SIGTERM, app/pipeline/signals.h) while it
+// settled: nothing is cached, and the caller reports the interrupted run.
+struct SettleInterrupted : std::runtime_error {
+  SettleInterrupted(double t_s, std::int64_t steps)
+      : std::runtime_error("interrupted while settling"), settle_time_s(t_s), settle_steps(steps) {}
+  double settle_time_s;
+  std::int64_t settle_steps;
+};
 
 struct Prepared {
   std::unique_ptr<sim::Engine> engine;    // settled, outlet open, clock at zero

@@ -369,12 +369,12 @@ int replicas_command(const GlobalOptions& g, const RunOptions& o) {
       seeds.push_back(seed);
     } else {
       // An interrupted or failed replica is listed but not counted: its numbers cover a shorter drain.
-      run["status"] = rc == 130 ? "interrupted" : "failed";
+      run["status"] = (rc == 130 || rc == 143) ? "interrupted" : "failed";
       if (rc != 130) failed = true;
     }
     runs.push_back(run);
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    if (rc == 130 || pipeline::stop_requested()) {
+    if (rc == 130 || rc == 143 || pipeline::stop_requested()) {
       interrupted = true;
       say("replicas: stopped by request after replica " + std::to_string(k) + "; " + std::to_string(summaries.size()) +
           " complete");
@@ -394,7 +394,7 @@ int replicas_command(const GlobalOptions& g, const RunOptions& o) {
                 o.out.c_str(), summaries.size(), n, status.c_str());
     print_replica_table(agg, summaries.size());
   }
-  if (interrupted) return 130;
+  if (interrupted) return exit_code_for_stop(pipeline::stop_signal());
   return failed ? 3 : 0;
 }
 

@@ -39,7 +39,8 @@ void write_summary(OutputDir& out, const RunRecord& r) {
   j["status"] = !r.error.empty() ? "failed" : (r.interrupted ? "interrupted" : "completed");
   if (!r.error.empty()) j["error"] = r.error;
   if (r.interrupted) {
-    j["interrupted"] = {{"signal", r.interrupt_signal}, {"at_simulated_time_s", r.simulated_s}, {"at_step", r.steps}};
+    j["interrupted"] = {{"signal", r.interrupt_signal}, {"at_simulated_time_s", r.simulated_s}, {"at_step", r.steps},
+                        {"phase", r.interrupted_while_settling ? "settle" : "drain"}};
   }
   j["settle"] = {{"simulated_s", r.settle.settle_time_s},
                  {"steps", r.settle.settle_steps},

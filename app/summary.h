@@ -27,6 +27,7 @@ struct RunRecord {
   std::string error;                 // the SimError that stopped the run, if any
   bool interrupted = false;
   int interrupt_signal = 0;
+  bool interrupted_while_settling = false;  // the stop came before the outlet opened (nothing drained)
   double render_draw_median_s = 0, render_encode_median_s = 0, render_movie_median_s = 0;
   std::uint64_t state_hash = 0;
   std::int64_t resumed_from_step = -1;

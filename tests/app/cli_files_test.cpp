@@ -108,6 +108,45 @@ TEST(CliFiles, InterruptStopsCleanlyWithValidFiles) {
   EXPECT_EQ(resumed.code, 0) << resumed.output;
 }
 
+// Ctrl-C while settling (the default scene, 4000 spheres, settled afresh: several seconds) stops the run
+// with exit 130 and a summary that says it was interrupted while settling; nothing is cached. SIGTERM in
+// the drain exits 143 (128 + 15), and its summary says which signal.
+TEST(CliFiles, InterruptWhileSettlingWritesASummary) {
+  const std::string out = fresh_dir("cli-sigint-settle");
+  const pid_t pid = spawn_silo({"--no-cache", "run", "--no-render", "--out", out});
+  ASSERT_GE(pid, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(800));
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  ASSERT_TRUE(fs::exists(out + "/summary.json"));
+  const auto s = read_json(out + "/summary.json");
+  EXPECT_EQ(s["status"], "interrupted");
+  EXPECT_EQ(s["interrupted"]["signal"], SIGINT);
+  EXPECT_EQ(s["interrupted"]["phase"], "settle");
+  EXPECT_EQ(s["particles_discharged"], 0);
+  for (const auto& e : fs::directory_iterator(out)) EXPECT_NE(e.path().extension(), ".partial") << e.path();
+}
+
+TEST(CliFiles, TerminateExits143) {
+  const std::string out = fresh_dir("cli-sigterm");
+  const pid_t pid = spawn_silo({"run", tiny(), "--quiet", "--no-render", "--out", out, "--set", "drain=60"});
+  ASSERT_GE(pid, 0);
+  for (int k = 0; k < 600 && !fs::exists(out + "/run.h5.partial"); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  kill(pid, SIGTERM);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 143);
+  const auto s = read_json(out + "/summary.json");
+  EXPECT_EQ(s["status"], "interrupted");
+  EXPECT_EQ(s["interrupted"]["signal"], SIGTERM);
+  EXPECT_EQ(s["interrupted"]["phase"], "drain");
+}
+
 TEST(CliFiles, CorruptAndForeignFilesAreRefusedClearly) {
   const std::string dir = fresh_dir("cli-foreign");
   fs::create_directories(dir);
