@@ -1,7 +1,7 @@
 # silo: an in-situ visualization laboratory for granular silo flow.
 # Layers (arrows point one way): app -> render -> analysis -> sim.
 cmake_minimum_required(VERSION 3.25)
-project(silo LANGUAGES C CXX)
+project(silo VERSION 0.1.0 LANGUAGES C CXX)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)

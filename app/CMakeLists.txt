@@ -13,7 +13,15 @@ file(READ ${PROJECT_SOURCE_DIR}/assets/scenes/default.toml SILO_DEFAULT_SCENE)
 configure_file(default_scene.inc.in ${CMAKE_CURRENT_BINARY_DIR}/default_scene.inc @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/scenes/default.toml)
 
+# The version and the git commit, refreshed at every build (cmake/version.cmake): app/version.cpp.
+add_custom_target(silo_version_inc
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/version.inc
+          -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/version.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/version.inc
+  COMMENT "silo version and commit")
+
 add_library(silo_app STATIC
+  version.cpp
   accuracy/accuracy_drain.cpp
   accuracy/accuracy_metrics.cpp
   accuracy/accuracy_plot.cpp
@@ -48,3 +56,4 @@ target_link_libraries(silo_app PUBLIC silo_sim silo_analysis silo_render silo_pi
 
 add_executable(silo main.cpp)
 target_link_libraries(silo PRIVATE silo_app)
+add_dependencies(silo_app silo_version_inc)

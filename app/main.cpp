@@ -9,6 +9,7 @@
 #include "app/replicas.h"
 #include "app/scene_file.h"
 #include "app/scene_keys.h"
+#include "app/version.h"
 
 using namespace silo::app;
 
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
   setenv("LP_NUM_THREADS", "1", /*overwrite=*/0);
   CLI::App cli{"silo: an in-situ visualization laboratory for granular silo flow (DEM)"};
   cli.require_subcommand(1);
+  cli.set_version_flag("--version", silo_version_line(), "print the version and the commit it was built from, and exit");
   GlobalOptions g;
   cli.add_flag("-q,--quiet", g.quiet, "no progress output");
   cli.add_flag("--no-cache", g.no_cache, "settle afresh; do not read or write the settled-packing cache");

@@ -5,6 +5,7 @@
 #include "app/scene_file.h"
 #include "app/scene_keys.h"
 #include "app/store/analysis_bridge.h"
+#include "app/version.h"
 
 namespace silo::app {
 
@@ -46,7 +47,9 @@ Scene scene_from_attributes(const std::vector<store::Attribute>& attributes, con
 
 StoreOutput::StoreOutput(const Scene& scene, OutputDir& out, std::vector<double> heights_m)
     : scene_(scene), heights_(std::move(heights_m)), last_flush_(std::chrono::steady_clock::now()) {
-  writer_ = std::make_unique<store::StoreWriter>(out.temp_path("run.h5"), scene_attributes(scene));
+  store::StoreOptions options;
+  options.writer = silo_version_line();
+  writer_ = std::make_unique<store::StoreWriter>(out.temp_path("run.h5"), scene_attributes(scene), options);
 }
 
 StoreOutput::StoreOutput(const Scene& scene, const std::string& path, std::vector<double> heights_m)

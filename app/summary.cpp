@@ -1,4 +1,5 @@
 #include "app/summary.h"
+#include "app/version.h"
 
 #include <nlohmann/json.hpp>
 
@@ -35,6 +36,8 @@ nlohmann::json scene_json(const Scene& s) {
 void write_summary(OutputDir& out, const RunRecord& r) {
   const Scene& s = *r.scene;
   nlohmann::json j;
+  j["silo_version"] = silo_version();
+  j["silo_commit"] = silo_commit();
   j["scene"] = scene_json(s);
   j["status"] = !r.error.empty() ? "failed" : (r.interrupted ? "interrupted" : "completed");
   if (!r.error.empty()) j["error"] = r.error;

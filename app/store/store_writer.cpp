@@ -363,6 +363,7 @@ StoreWriter::StoreWriter(const std::filesystem::path& path, const std::vector<At
   m.file = check(H5Fcreate(m.name.c_str(), options.overwrite ? H5F_ACC_TRUNC : H5F_ACC_EXCL, H5P_DEFAULT, H5P_DEFAULT),
                  "cannot create '" + m.name + "'");
   h5::write_attribute(m.file.get(), {layout::kFormatAttribute, std::string(layout::kFormatValue)});
+  if (!options.writer.empty()) h5::write_attribute(m.file.get(), {"silo_version", options.writer});
   Handle scene_group = h5::ensure_group(m.file.get(), layout::kScene);
   for (const Attribute& a : scene) h5::write_attribute(scene_group.get(), a);
   scene_group.reset();

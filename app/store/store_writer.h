@@ -43,6 +43,7 @@ struct StoreOptions {
   int checkpoint_deflate_level = 1;    ///< checkpoint (mostly for the zero wall histories)
   std::size_t spacetime_chunk_bytes = 1 << 16;  ///< target size of one [rows x height] chunk
   bool overwrite = true;               ///< replace an existing file; false: StoreError if it exists
+  std::string writer = {};             ///< root attribute silo_version (e.g. "silo 0.1.0 (commit …)"); "" = none
   std::size_t auto_flush_bytes = std::size_t{64} << 20;  ///< flush by itself once this much is staged (0 = never)
 };
 

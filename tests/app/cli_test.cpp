@@ -33,7 +33,18 @@ TEST(Cli, RunWritesSummaryWithMeasurements) {
   EXPECT_TRUE(j.contains("discharge"));
   EXPECT_TRUE(j.contains("waves"));
   EXPECT_TRUE(j["derived"].contains("gamma"));
+  // Which program made it: the version and the commit (12 hex digits, or "unknown" outside git).
+  EXPECT_FALSE(j["silo_version"].get<std::string>().empty());
+  EXPECT_FALSE(j["silo_commit"].get<std::string>().empty());
   for (const auto& e : fs::directory_iterator(out)) EXPECT_NE(e.path().extension(), ".partial") << e.path();
+}
+
+TEST(Cli, VersionSaysWhichBuild) {
+  // silo --version prints the version and the commit, exit 0 (it was "A subcommand is required", 106).
+  const Result r = run_silo("--version");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.output.rfind("silo ", 0), 0u) << r.output;
+  EXPECT_NE(r.output.find("(commit "), std::string::npos) << r.output;
 }
 
 TEST(Cli, TextKeysWithQuotesAndBackslashesKeepTheRun) {
