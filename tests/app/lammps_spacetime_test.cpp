@@ -1,8 +1,9 @@
 // silo analyze on a spacetime field that silo did not make: a LAMMPS recording of the paper scene's
 // drain (tests/data/lammps/, bench/lammps/record_spacetime.sh). The file has no /scene: the scene
 // values come from --youngs-modulus-pa, --gravity-g, --diameter-m (or their aliases), and without
-// them the output says which defaults were assumed. Only the derived numbers are checked here, not the
-// wave speeds (the wave analysis is being rewritten; those assertions come with it).
+// them the output says which defaults were assumed. At E = 1e4 and 1e7 (3 s each, cropped to the column
+// and decimated by bench/lammps/crop_h5.py) the flow waves' speed is checked against what a person reads
+// off the picture; at E = 1e5 (3 s) nothing resolves, and nothing impossible is reported.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -85,4 +86,44 @@ TEST(LammpsSpacetime, NoFrontThatCannotExist) {
   const double c0 = std::sqrt(1e5);
   expect_only_possible_fronts(j["waves"], c0, 15.0);
   expect_only_possible_fronts(j["waves_static"], c0, 15.0);
+}
+
+namespace {
+// The flow waves of a LAMMPS record: both estimators resolve and agree, c < c0, the speed inside the
+// range read off the picture, and no impossible front of either kind.
+void expect_flow_speed_read_by_eye(const std::string& file, double e_pa, double lo, double hi) {
+  const Result r = run_silo("analyze " + file + " --json --E " + std::to_string(e_pa) + " --G 1 --diameter-m 1 --D 15");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const nlohmann::json j = nlohmann::json::parse(r.output.substr(r.output.find('{')));
+  const nlohmann::json& w = j["waves"];
+  const double c0 = std::sqrt(e_pa);
+  ASSERT_TRUE(w["speed_resolved"].get<bool>()) << w.dump(2);
+  EXPECT_TRUE(w["estimators_agree"].get<bool>());
+  const double c = w["speed_m_per_s"].get<double>();
+  EXPECT_GT(c, lo) << w.dump(2);
+  EXPECT_LT(c, hi) << w.dump(2);
+  EXPECT_LT(c, c0);
+  expect_only_possible_fronts(w, c0, 15.0);
+  expect_only_possible_fronts(j["waves_static"], c0, 15.0);
+}
+}  // namespace
+
+TEST(LammpsSpacetime, SoftPaperSceneFlowWavesBetweenTheZoneEdgeAndC0) {
+  // E = 1e4, 3 s, every 10th sample (10 ms; at 1 ms the ±16-sample detrend is 30 times shorter than on
+  // silo's own 20 ms sampling and the slant stack finds no peak). Read by eye on the zoomed anomaly
+  // (0–60 m): the clearest feature is a chain of blue patches from (0.3 s, 6 m) to (1.35 s, 40 m),
+  // 32 m/s: the flowing zone's rising edge, which the flow region leaves out by design; inside the zone
+  // below it the red and blue streaks are too short to read a slope from. The estimators (58 and 56 m/s)
+  // agree; the test asks for a flow-wave speed between the edge's and c0: 35–100 m/s. (This is the
+  // weakest of the three records: no speed here is confirmed by eye.)
+  expect_flow_speed_read_by_eye(std::string(SILO_SOURCE_DIR) + "/tests/data/lammps/paper_E1e4_G1_D15.h5", 1e4, 35, 100);
+}
+
+TEST(LammpsSpacetime, StiffPaperSceneFlowWavesAtTheSpeedSeen) {
+  // E = 1e7, 3 s, every 2nd sample (2 ms). On the zoomed anomaly the traces rise at ~430–500 m/s in
+  // the lower column (parallel to 424 m/s guides between 50 and 150 m) and steepen above, e.g. from
+  // (1.62 s, 150 m) to (1.97 s, 400 m), 714 m/s, and (2.45 s, 150 m) to (2.85 s, 380 m), 575 m/s. The
+  // estimators weigh the flowing lower column: 423 and 428 m/s. The test allows 350–750 m/s (silo's own
+  // paper-scene replicas at 10 s: 490 ± 23 m/s).
+  expect_flow_speed_read_by_eye(std::string(SILO_SOURCE_DIR) + "/tests/data/lammps/paper_E1e7_G1_D15.h5", 1e7, 350, 750);
 }

@@ -1,0 +1,39 @@
+#!/usr/bin/python3
+"""crop_h5.py IN.h5 OUT.h5 [--top-m H] [--every K]: a smaller copy of a spacetime recording for the tests.
+
+Keeps the height bins whose centres lie below H (the column: the rest of a tall silo is empty and only
+costs bytes) and every K-th sample; /spacetime/{vy,time,height} as float32/float64 with shuffle + gzip 9,
+and every root attribute of IN, plus `cropped_top_m`, `decimation` and `sample_interval_s` updated.
+Needs h5py and numpy (Debian: python3-h5py).
+"""
+import argparse
+
+import h5py
+import numpy as np
+
+p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+p.add_argument("src")
+p.add_argument("dst")
+p.add_argument("--top-m", type=float, default=np.inf, help="keep bins with centres below this height (m)")
+p.add_argument("--every", type=int, default=1, help="keep every K-th sample")
+a = p.parse_args()
+
+with h5py.File(a.src, "r") as f, h5py.File(a.dst, "w") as g:
+    h = f["/spacetime/height"][:]
+    t = f["/spacetime/time"][:]
+    keep_h = h < a.top_m
+    vy = f["/spacetime/vy"][:: a.every, keep_h]
+    for k, v in f.attrs.items():
+        g.attrs[k] = v
+    g.attrs["cropped_top_m"] = float(a.top_m)
+    g.attrs["decimation"] = f"every {a.every} (crop_h5.py; the recording's own: {f.attrs.get('decimation', 'none')})"
+    g.attrs["sample_interval_s"] = float(f.attrs.get("sample_interval_s", np.median(np.diff(t)))) * a.every
+    s = g.create_group("spacetime")
+    s.create_dataset("vy", data=vy.astype(np.float32), shuffle=True, compression="gzip", compression_opts=9,
+                     chunks=(min(256, vy.shape[0]), vy.shape[1]))
+    s.create_dataset("time", data=t[:: a.every])
+    s.create_dataset("height", data=h[keep_h])
+    s["vy"].attrs["units"] = "m/s"
+    s["time"].attrs["units"] = "s"
+    s["height"].attrs["units"] = "m"
+print(f"crop_h5: {a.dst}: {vy.shape[0]} samples x {vy.shape[1]} bins")
