@@ -13,6 +13,26 @@
 
 using namespace silo::app;
 
+namespace {
+// Range checks that say what they want in words (CLI11's own print "not in range 0.000000 to
+// 1797693134862315708145274237317043567980…").
+CLI::Validator number_above(double lo, bool inclusive) {
+  return CLI::Validator(
+      [lo, inclusive](std::string& text) -> std::string {
+        try {
+          std::size_t used = 0;
+          const double v = std::stod(text, &used);
+          if (used == text.size() && (inclusive ? v >= lo : v > lo)) return "";
+        } catch (const std::exception&) {
+        }
+        return "must be a number " + std::string(inclusive ? ">= " : "> ") + (lo == 0 ? "0" : std::to_string(lo)) + ", got \"" + text + "\"";
+      },
+      inclusive ? "NUMBER >= 0" : "NUMBER > 0");
+}
+const CLI::Validator kPositive = number_above(0, false);
+const CLI::Validator kNonNegative = number_above(0, true);
+}  // namespace
+
 int main(int argc, char** argv) {
   // llvmpipe draws with every core by default; the simulation needs them more. One rasteriser thread
   // (unless the user chose otherwise) keeps movie-mode rendering from slowing the simulation.
@@ -35,18 +55,18 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--replicas", run.replicas,
                       "run N replicas (protocol.seed = seed + k) into OUT/replica_K/ and report mean, spread and chi2 of the"
                       " headline numbers in OUT/replicas.json")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   run_cmd->add_flag("--render-replicas", run.render_replicas, "with --replicas: frames and movie for every replica (default: replica 0 only)");
-  run_cmd->add_flag("--list-keys", list_keys, "list every scene key with its default and exit");
+  run_cmd->add_flag("--list-keys", list_keys, "print every scene key with its value in SCENE (or the built-in default) after the --set overrides, and exit");
   run_cmd->add_flag("-q,--quiet", g.quiet, "no progress output");
 
   BenchOptions bench;
   auto* bench_cmd = cli.add_subcommand("bench", "engine throughput of the flow phase, particle-steps/s, per phase");
   bench_cmd->add_option("scene", bench.scene, "scene file (TOML); none = the built-in default");
   bench_cmd->add_option("--set", bench.sets, "override a scene key: --set key=value");
-  bench_cmd->add_option("--steps", bench.steps, "timed steps")->capture_default_str()->check(CLI::PositiveNumber);
-  bench_cmd->add_option("--warmup", bench.warmup, "untimed steps of flow first")->capture_default_str()->check(CLI::NonNegativeNumber);
-  bench_cmd->add_option("--threads", bench.threads, "threads (0 = all cores)")->check(CLI::NonNegativeNumber);
+  bench_cmd->add_option("--steps", bench.steps, "timed steps")->capture_default_str()->check(kPositive);
+  bench_cmd->add_option("--warmup", bench.warmup, "untimed steps of flow first")->capture_default_str()->check(kNonNegative);
+  bench_cmd->add_option("--threads", bench.threads, "threads (0 = all cores)")->check(kNonNegative);
   bench_cmd->add_flag("--json", bench.json, "print JSON");
   bench_cmd->add_option("--export-lammps", bench.export_lammps, "write the settled packing as a LAMMPS data file");
   bench_cmd->add_flag("-q,--quiet", g.quiet, "no progress output");
@@ -58,7 +78,7 @@ int main(int argc, char** argv) {
   acc_cmd->add_option("--rungs", acc.rungs,
                       "comma-separated rungs (reference,replica,contact_dt,2d,mixed,contact_dt+mixed,all); none = all");
   acc_cmd->add_option("--drain", acc.drain_s, "simulated seconds of drain per rung (default: the scene's protocol.drain_time_s)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   acc_cmd->add_option("--out", acc.out, "output folder for accuracy.json and accuracy.png (default: runs/accuracy-<scene name>)");
   acc_cmd->add_flag("--json", acc.json, "print the JSON instead of the table");
   acc_cmd->add_flag("-q,--quiet", g.quiet, "no progress output");
@@ -70,12 +90,12 @@ int main(int argc, char** argv) {
   analyze_cmd->add_flag("--json", an.json, "print JSON");
   analyze_cmd->add_option("--gravity-g,--G", an.gravity_g,
                           "gravity in g = 9.8 m/s^2 of a file without /scene (e.g. a LAMMPS recording); default: the built-in scene's")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   analyze_cmd->add_option("--youngs-modulus-pa,--E", an.youngs_modulus_pa, "Young's modulus, Pa, of a file without /scene")
-      ->check(CLI::PositiveNumber);
-  analyze_cmd->add_option("--diameter-m", an.diameter_m, "particle diameter, m, of a file without /scene")->check(CLI::PositiveNumber);
+      ->check(kPositive);
+  analyze_cmd->add_option("--diameter-m", an.diameter_m, "particle diameter, m, of a file without /scene")->check(kPositive);
   analyze_cmd->add_option("--outlet-width-m,--D", an.outlet_width_m, "outlet width, m, of a file without /scene (derived numbers only)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
 
   auto* render_cmd = cli.add_subcommand("render", "draw the frames of a stored run again, without simulating");
   render_cmd->add_option("file", file, "RUN.h5")->required();
@@ -89,12 +109,27 @@ int main(int argc, char** argv) {
   std::string gui_script;
   gui_cmd->add_option("--script", gui_script, "scripted interaction, e.g. \"click:Open outlet;until:1.0;export:f.png;quit\"");
 
-  CLI11_PARSE(cli, argc, argv);
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return cli.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return cli.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return cli.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // Bad command line: exit 2 like any other bad input, with CLI11's message and where to look.
+    std::fprintf(stderr, "silo: error: %s\n(silo --help, or silo SUBCOMMAND --help, lists the options)\n", e.what());
+    return 2;
+  }
   try {
     if (run_cmd->parsed()) {
       if (list_keys) {
-        std::cout << "# every scene key, with the built-in default's value\n"
-                  << scene_to_toml(load_scene("")) << std::endl;
+        // The resolved scene: the file's values (or the built-in default's) with the --set overrides.
+        const std::string from = run.scene.empty() ? std::string("the built-in default scene") : run.scene;
+        std::cout << "# every scene key, with its value in " << from
+                  << (run.sets.empty() ? std::string() : " after " + std::to_string(run.sets.size()) + " --set override(s)") << "\n"
+                  << scene_to_toml(load_scene(run.scene, run.sets)) << std::endl;
         return 0;
       }
       if (run.replicas >= 2) return replicas_command(g, run);

@@ -2,6 +2,7 @@
 
 #include <toml++/toml.h>
 
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -134,6 +135,8 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   if (path.empty()) {
     s = parse_scene_text(kDefaultSceneToml, "(built-in default)");
   } else {
+    if (std::filesystem::is_directory(path))
+      throw SceneError(path + ": is a folder, not a scene file (give a .toml file, e.g. assets/scenes/paper.toml, or none for the built-in default)");
     std::ifstream f(path);
     if (!f) throw SceneError(path + ": cannot open the scene file (no such file, or not readable)");
     std::stringstream buf;

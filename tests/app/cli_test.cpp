@@ -68,6 +68,33 @@ TEST(Cli, TextKeysWithQuotesAndBackslashesKeepTheRun) {
   EXPECT_EQ(k["scene"]["description"], "C:\\runs\\a");
 }
 
+TEST(Cli, BadCommandLinesSayWhatIsWantedAndExit2) {
+  // A range check in words (CLI11's own said "not in range 0.000000 to 1797693…", exit 105), no
+  // subcommand (exit 106), and a folder given as the scene (it settled the paper's 30,000 spheres).
+  Result r = run_silo("bench --steps 0");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--steps: must be a number > 0"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("1797693"), std::string::npos) << r.output;
+  r = run_silo("");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--help"), std::string::npos) << r.output;
+  const std::string dir = fresh_dir("cli-folder-scene");
+  fs::create_directories(dir);
+  r = run_silo("run " + dir + " --no-render --out " + dir + "/out");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("is a folder, not a scene file"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir + "/out/summary.json"));
+}
+
+TEST(Cli, ListKeysPrintsTheResolvedScene) {
+  // --list-keys with a scene file and --set prints that scene's values after the overrides.
+  const Result r = run_silo("run " + tiny() + " --set G=2 --list-keys");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("count = 300"), std::string::npos) << r.output;  // tiny's, not the default's 4000
+  EXPECT_NE(r.output.find("g = 2.0"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("after 1 --set override"), std::string::npos) << r.output;
+}
+
 TEST(Cli, SecondRunReusesTheSettledPacking) {
   const std::string out = fresh_dir("cli-cache");
   ASSERT_EQ(run_silo("run " + tiny() + " --no-render --quiet --out " + out).code, 0);
