@@ -22,6 +22,9 @@ add_custom_target(silo_version_inc
 
 add_library(silo_app STATIC
   version.cpp
+  sweep/cmd_sweep.cpp
+  sweep/sweep_spec.cpp
+  sweep/sweep_table.cpp
   accuracy/accuracy_drain.cpp
   accuracy/accuracy_metrics.cpp
   accuracy/accuracy_plot.cpp

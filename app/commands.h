@@ -51,7 +51,15 @@ struct AnalyzeOptions {
   double outlet_width_m = std::numeric_limits<double>::quiet_NaN();     // --outlet-width-m (alias --D)
 };
 
+struct SweepOptions {
+  std::string file;                    // SWEEP.toml
+  std::string out;                     // --out DIR (default runs/sweep-NAME)
+  std::string shard;                   // --shard I/N ("" = all, or the SLURM array task)
+};
+
 int run_command(const GlobalOptions& g, const RunOptions& o);
+// silo sweep (app/sweep/cmd_sweep.cpp).
+int sweep_command(const GlobalOptions& g, const SweepOptions& o);
 // The exit code of a run stopped by a signal: 143 for SIGTERM (128 + 15), 130 for SIGINT or a request.
 int exit_code_for_stop(int signal);
 int bench_command(const GlobalOptions& g, const BenchOptions& o);

@@ -101,6 +101,13 @@ int main(int argc, char** argv) {
   render_cmd->add_option("file", file, "RUN.h5")->required();
   render_cmd->add_option("--out", out_dir, "output folder")->capture_default_str();
 
+  SweepOptions sweep;
+  auto* sweep_cmd = cli.add_subcommand("sweep", "run every point of a sweep file (axes of scene keys, replicas) and tabulate them");
+  sweep_cmd->add_option("file", sweep.file, "SWEEP.toml (assets/sweeps/quick.toml, paper.toml)")->required();
+  sweep_cmd->add_option("--out", sweep.out, "output folder (default runs/sweep-NAME): points/LABEL/replica_K/, sweep.json, sweep.csv");
+  sweep_cmd->add_option("--shard", sweep.shard, "run the share I of N (1 <= I <= N) of the points; default: all, or the SLURM array task");
+  sweep_cmd->add_flag("-q,--quiet", g.quiet, "no progress output");
+
   std::string gui_scene;
   std::vector<std::string> gui_sets;
   auto* gui_cmd = cli.add_subcommand("gui", "explore a scene live in a window (needs a display)");
@@ -136,6 +143,7 @@ int main(int argc, char** argv) {
       return run_command(g, run);
     }
     if (bench_cmd->parsed()) return bench_command(g, bench);
+    if (sweep_cmd->parsed()) return sweep_command(g, sweep);
     if (acc_cmd->parsed()) return accuracy_command(g, acc);
     if (analyze_cmd->parsed()) return analyze_command(g, an);
     if (render_cmd->parsed()) return render_command(g, file, out_dir);

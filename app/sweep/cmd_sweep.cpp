@@ -1,0 +1,181 @@
+// silo sweep SWEEP.toml [--out DIR] [--shard I/N]: every point of a sweep file's grid, each replica a
+// silo run of its own in DIR/points/LABEL/replica_K/, and the table of their headline numbers in
+// DIR/sweep.json and DIR/sweep.csv (DIR/sweep.shard-I-of-N.* for a shard). A finished run (its
+// summary.json says "completed") is never run again, so a killed sweep resumes where it stopped; runs
+// of different points share settled packings through the cache (app/packing_cache.h). Inside a SLURM
+// job array the shard comes from SLURM_ARRAY_TASK_ID, SLURM_ARRAY_TASK_MIN and SLURM_ARRAY_TASK_COUNT.
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+
+#include "app/commands.h"
+#include "app/pipeline/signals.h"
+#include "app/scene_file.h"
+#include "app/sweep/sweep_spec.h"
+#include "app/sweep/sweep_table.h"
+#include "app/version.h"
+
+namespace silo::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+void write_atomically(const fs::path& path, const std::string& text) {
+  const fs::path tmp = path.string() + ".partial";
+  {
+    std::ofstream f(tmp);
+    if (!f) throw std::runtime_error("cannot write " + tmp.string());
+    f << text;
+  }
+  fs::rename(tmp, path);
+}
+
+std::string seconds(double s) {
+  char b[32];
+  if (s < 120) std::snprintf(b, sizeof b, "%.0f s", s);
+  else if (s < 7200) std::snprintf(b, sizeof b, "%.1f min", s / 60);
+  else std::snprintf(b, sizeof b, "%.1f h", s / 3600);
+  return b;
+}
+
+// The shard from --shard I/N, else from a SLURM array task, else 1/1.
+std::pair<int, int> shard_of(const SweepOptions& o) {
+  if (!o.shard.empty()) {
+    int i = 0, n = 0;
+    char extra = 0;
+    if (std::sscanf(o.shard.c_str(), "%d/%d%c", &i, &n, &extra) != 2 || n < 1 || i < 1 || i > n)
+      throw std::runtime_error("--shard " + o.shard + ": give I/N with 1 <= I <= N, e.g. --shard 2/4");
+    return {i, n};
+  }
+  const char* id = std::getenv("SLURM_ARRAY_TASK_ID");
+  const char* count = std::getenv("SLURM_ARRAY_TASK_COUNT");
+  if (id && count) {
+    const char* min = std::getenv("SLURM_ARRAY_TASK_MIN");
+    const int n = std::atoi(count), i = std::atoi(id) - (min ? std::atoi(min) : 0) + 1;
+    if (n >= 1 && i >= 1 && i <= n) return {i, n};
+  }
+  return {1, 1};
+}
+
+nlohmann::json read_summary(const fs::path& p) {
+  std::ifstream f(p);
+  if (!f) return nullptr;
+  try {
+    return nlohmann::json::parse(f);
+  } catch (const nlohmann::json::exception&) {
+    return nullptr;
+  }
+}
+
+}  // namespace
+
+int sweep_command(const GlobalOptions& g, const SweepOptions& o) {
+  const SweepSpec spec = read_sweep(o.file);  // every point checked before anything runs
+  const auto [shard_i, shard_n] = shard_of(o);
+  const std::vector<SweepPoint> all = sweep_points(spec);
+  const std::vector<SweepPoint> mine = shard_points(all, shard_i, shard_n);
+  const fs::path out = o.out.empty() ? fs::path("runs") / ("sweep-" + spec.name) : fs::path(o.out);
+  fs::create_directories(out / "points");
+  const std::uint64_t seed0 = load_scene(spec.scene, spec.sets).sim.seed;
+  const std::string stem = shard_n == 1 ? "sweep" : "sweep.shard-" + std::to_string(shard_i) + "-of-" + std::to_string(shard_n);
+  auto say = [&](const std::string& line) {
+    if (g.quiet) return;
+    std::fprintf(stderr, "%s\n", line.c_str());
+    std::fflush(stderr);
+  };
+  say("sweep " + spec.name + ": " + std::to_string(all.size()) + " points x " + std::to_string(spec.replicas) +
+      " replicas" + (shard_n > 1 ? ", shard " + std::to_string(shard_i) + "/" + std::to_string(shard_n) + ": " +
+                                       std::to_string(mine.size()) + " points"
+                                 : "") +
+      " -> " + out.string());
+
+  std::vector<nlohmann::json> rows;
+  nlohmann::json points = nlohmann::json::array();
+  const int runs_total = static_cast<int>(mine.size()) * spec.replicas;
+  int runs_done = 0, runs_fresh = 0, failed = 0;
+  double fresh_wall = 0;
+  bool interrupted = false;
+  const auto wall0 = std::chrono::steady_clock::now();
+  auto write_tables = [&](const std::string& status) {
+    nlohmann::json j;
+    j["sweep"] = {{"name", spec.name}, {"file", spec.source}, {"scene", spec.scene}, {"set", spec.sets},
+                  {"replicas", spec.replicas}, {"drain_time_s", spec.drain_time_s}, {"points", all.size()}};
+    j["shard"] = {{"index", shard_i}, {"count", shard_n}, {"points", mine.size()}};
+    j["status"] = status;
+    j["silo_version"] = silo_version();
+    j["silo_commit"] = silo_commit();
+    j["points"] = points;
+    j["rows"] = rows;
+    write_atomically(out / (stem + ".json"), j.dump(2) + "\n");
+    write_atomically(out / (stem + ".csv"), sweep_csv(rows));
+  };
+
+  pipeline::install_stop_handlers();
+  for (const SweepPoint& p : mine) {
+    std::vector<nlohmann::json> point_rows;
+    for (int k = 0; k < spec.replicas && !interrupted; ++k) {
+      const fs::path dir = out / "points" / p.label / ("replica_" + std::to_string(k));
+      const std::uint64_t seed = seed0 + static_cast<std::uint64_t>(k);
+      nlohmann::json s = read_summary(dir / "summary.json");
+      const bool done = s.is_object() && s.value("status", "") == "completed";
+      if (!done) {
+        RunOptions r;
+        r.scene = spec.scene;
+        r.sets = spec.sets;
+        for (const std::string& x : p.sets()) r.sets.push_back(x);
+        r.sets.push_back("protocol.seed=" + std::to_string(seed));
+        if (spec.drain_time_s > 0) r.sets.push_back("protocol.drain_time_s=" + std::to_string(spec.drain_time_s));
+        r.out = dir.string();
+        r.no_render = !spec.render;
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+        const int left = runs_total - runs_done;
+        say("sweep: run " + std::to_string(runs_done + 1) + "/" + std::to_string(runs_total) + " " + p.label + " replica " +
+            std::to_string(k) + (runs_fresh > 0 ? ", ETA " + seconds(fresh_wall / runs_fresh * left) : "") + " (" +
+            seconds(elapsed) + " so far)");
+        GlobalOptions quiet = g;
+        quiet.quiet = true;
+        const auto t0 = std::chrono::steady_clock::now();
+        int rc = 0;
+        try {
+          std::fflush(stdout);
+          rc = run_command(quiet, r);
+        } catch (const std::exception& e) {
+          rc = 2;
+          say("sweep: " + p.label + " replica " + std::to_string(k) + " failed: " + e.what());
+        }
+        pipeline::install_stop_handlers();  // the run restored the default actions at its end
+        fresh_wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        ++runs_fresh;
+        if (rc == 130 || rc == 143 || pipeline::stop_requested()) interrupted = true;
+        if (rc != 0 && !interrupted) ++failed;
+        s = read_summary(dir / "summary.json");
+      }
+      ++runs_done;
+      const nlohmann::json row = sweep_row(p, k, seed, fs::relative(dir, out).string(), s.is_object() ? s : nlohmann::json::object());
+      point_rows.push_back(row);
+      rows.push_back(row);
+    }
+    points.push_back({{"point", p.index}, {"label", p.label}, {"axes", point_rows.empty() ? nlohmann::json(nullptr) : point_rows[0]["axes"]},
+                      {"means", point_means(point_rows)}});
+    write_tables(interrupted ? "interrupted" : "running");
+    if (interrupted) break;
+  }
+  pipeline::uninstall_stop_handlers();
+  const std::string status = interrupted ? "interrupted" : (failed ? "completed with failures" : "completed");
+  write_tables(status);
+  if (!g.quiet)
+    std::printf("silo sweep %s: %d of %d runs in this %s (%d run now, %d failed), %s -> %s/%s.json, .csv\n",
+                spec.name.c_str(), runs_done, runs_total, shard_n > 1 ? "shard" : "sweep", runs_fresh, failed,
+                status.c_str(), out.string().c_str(), stem.c_str());
+  if (interrupted) return exit_code_for_stop(pipeline::stop_signal());
+  return failed ? 3 : 0;
+}
+
+}  // namespace silo::app

@@ -1,0 +1,137 @@
+// silo sweep: the grid a sweep file spans (values, log and linear ranges, the last axis fastest), shards
+// that split it disjointly, bad files named, and on the tiny scene a sweep whose table is its runs'
+// summaries, which resumes without running anything again, and whose shards give the serial table.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "app/sweep/sweep_spec.h"
+#include "cli_support.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace silo::test;
+using silo::app::read_sweep;
+using silo::app::shard_points;
+using silo::app::sweep_points;
+
+std::string write_file(const std::string& dir, const std::string& name, const std::string& text) {
+  fs::create_directories(dir);
+  const std::string p = dir + "/" + name;
+  std::ofstream(p) << text;
+  return p;
+}
+
+TEST(Sweep, TheGridOfTheAxes) {
+  const std::string dir = fresh_dir("sweep-spec");
+  const std::string f = write_file(dir, "s.toml", R"(
+[sweep]
+name = "t"
+replicas = 3
+[[axis]]
+key = "G"
+values = [1, 2]
+[[axis]]
+key = "E"
+log_range = [1e4, 1e6, 3]
+[[axis]]
+key = "D"
+range = [6, 10, 3]
+)");
+  const auto spec = read_sweep(f);
+  EXPECT_EQ(spec.name, "t");
+  EXPECT_EQ(spec.replicas, 3);
+  ASSERT_EQ(spec.axes.size(), 3u);
+  EXPECT_NEAR(spec.axes[1].values[1], 1e5, 1e-6);  // evenly in log
+  EXPECT_NEAR(spec.axes[2].values[1], 8.0, 1e-12);  // evenly
+  const auto pts = sweep_points(spec);
+  ASSERT_EQ(pts.size(), 18u);
+  EXPECT_EQ(pts[0].label, "G=1_E=10000_D=6");
+  EXPECT_EQ(pts[1].label, "G=1_E=10000_D=8");  // the last axis varies fastest
+  EXPECT_EQ(pts[17].label, "G=2_E=1e+06_D=10");
+  // Shards are disjoint and together hold every point once.
+  std::multiset<int> seen;
+  for (int i = 1; i <= 4; ++i)
+    for (const auto& p : shard_points(pts, i, 4)) seen.insert(p.index);
+  EXPECT_EQ(seen.size(), 18u);
+  for (int k = 0; k < 18; ++k) EXPECT_EQ(seen.count(k), 1u) << k;
+  EXPECT_THROW(shard_points(pts, 5, 4), std::runtime_error);
+}
+
+TEST(Sweep, BadFilesAreNamed) {
+  const std::string dir = fresh_dir("sweep-bad");
+  auto message = [](const std::string& f) {
+    try {
+      read_sweep(f);
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string no_axis = write_file(dir, "a.toml", "[sweep]\nname = \"x\"\n");
+  EXPECT_NE(message(no_axis).find("no [[axis]]"), std::string::npos) << message(no_axis);
+  const std::string bad_point = write_file(dir, "b.toml", "[sweep]\n[[axis]]\nkey = \"E\"\nvalues = [1e5, -1]\n");
+  const std::string m = message(bad_point);
+  EXPECT_NE(m.find("E=-1"), std::string::npos) << m;  // the point that is not a valid scene
+  EXPECT_NE(m.find(bad_point), std::string::npos) << m;
+}
+
+nlohmann::json rows_by_label(const nlohmann::json& table) {
+  nlohmann::json m = nlohmann::json::object();
+  for (const auto& r : table["rows"]) m[r["label"].get<std::string>() + "/" + std::to_string(r["replica"].get<int>())] = r;
+  return m;
+}
+
+TEST(SweepCli, TableResumeAndShards) {
+  const std::string dir = fresh_dir("sweep-cli");
+  const std::string f = write_file(dir, "tiny_sweep.toml", "[sweep]\nname = \"tiny\"\nscene = \"" + tiny() +
+                                                               "\"\nreplicas = 2\ndrain_time_s = 2.0\n[[axis]]\nkey = \"G\"\nvalues = [1, 2]\n");
+  const std::string out = dir + "/out";
+  const Result r = run_silo("sweep " + f + " --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("run 4/4"), std::string::npos) << r.output;
+  const nlohmann::json t = read_json(out + "/sweep.json");
+  EXPECT_EQ(t["status"], "completed");
+  ASSERT_EQ(t["rows"].size(), 4u);
+  ASSERT_EQ(t["points"].size(), 2u);
+  for (const auto& row : t["rows"]) {
+    EXPECT_EQ(row["status"], "completed");
+    const nlohmann::json s = read_json(out + "/" + row["dir"].get<std::string>() + "/summary.json");
+    EXPECT_EQ(row["discharge_rate_per_s"], s["discharge"]["rate_per_s"]);
+    EXPECT_EQ(row["state_hash"], s["state_hash"]);
+    EXPECT_EQ(s["scene"]["gravity.g"].get<double>(), row["axes"]["G"].get<double>());
+    EXPECT_EQ(s["scene"]["protocol.seed"].get<double>(), row["seed"].get<double>());
+  }
+  // Stronger gravity drains faster (mean over the replicas).
+  EXPECT_GT(t["points"][1]["means"]["discharge_rate_per_s"]["mean"].get<double>(),
+            t["points"][0]["means"]["discharge_rate_per_s"]["mean"].get<double>());
+  std::ifstream c(out + "/sweep.csv");
+  std::string header;
+  std::getline(c, header);
+  EXPECT_EQ(header.rfind("point,label,replica,seed,status,axes,discharge_rate_per_s", 0), 0u) << header;
+  // Run again: every run is finished, none runs again, the table is the same.
+  const Result again = run_silo("sweep " + f + " --out " + out);
+  ASSERT_EQ(again.code, 0) << again.output;
+  EXPECT_NE(again.output.find("(0 run now"), std::string::npos) << again.output;
+  EXPECT_EQ(read_json(out + "/sweep.json")["rows"], t["rows"]);
+  // Two shards into another folder: together, the serial table's state hashes and numbers.
+  const std::string sh = dir + "/shards";
+  ASSERT_EQ(run_silo("sweep " + f + " --out " + sh + " --shard 1/2").code, 0);
+  ASSERT_EQ(run_silo("sweep " + f + " --out " + sh + " --shard 2/2").code, 0);
+  const nlohmann::json a = read_json(sh + "/sweep.shard-1-of-2.json"), b = read_json(sh + "/sweep.shard-2-of-2.json");
+  EXPECT_EQ(a["rows"].size() + b["rows"].size(), 4u);
+  const nlohmann::json serial = rows_by_label(t);
+  for (const nlohmann::json* part : {&a, &b})
+    for (const auto& row : (*part)["rows"]) {
+      const auto& s = serial[row["label"].get<std::string>() + "/" + std::to_string(row["replica"].get<int>())];
+      EXPECT_EQ(row["state_hash"], s["state_hash"]);
+      EXPECT_EQ(row["discharge_rate_per_s"], s["discharge_rate_per_s"]);
+    }
+  EXPECT_NE(run_silo("sweep " + f + " --shard 3/2").code, 0);
+}
+
+}  // namespace
