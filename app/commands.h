@@ -55,11 +55,13 @@ struct SweepOptions {
   std::string file;                    // SWEEP.toml
   std::string out;                     // --out DIR (default runs/sweep-NAME)
   std::string shard;                   // --shard I/N ("" = all, or the SLURM array task)
+  std::vector<std::string> merge;      // --merge DIR...: assemble the tables of shards run anywhere
 };
 
 int run_command(const GlobalOptions& g, const RunOptions& o);
 // silo sweep (app/sweep/cmd_sweep.cpp).
 int sweep_command(const GlobalOptions& g, const SweepOptions& o);
+int sweep_merge_command(const GlobalOptions& g, const SweepOptions& o);
 // The exit code of a run stopped by a signal: 143 for SIGTERM (128 + 15), 130 for SIGINT or a request.
 int exit_code_for_stop(int signal);
 int bench_command(const GlobalOptions& g, const BenchOptions& o);

@@ -103,9 +103,10 @@ int main(int argc, char** argv) {
 
   SweepOptions sweep;
   auto* sweep_cmd = cli.add_subcommand("sweep", "run every point of a sweep file (axes of scene keys, replicas) and tabulate them");
-  sweep_cmd->add_option("file", sweep.file, "SWEEP.toml (assets/sweeps/quick.toml, paper.toml)")->required();
+  sweep_cmd->add_option("file", sweep.file, "SWEEP.toml (assets/sweeps/quick.toml, paper.toml)");
   sweep_cmd->add_option("--out", sweep.out, "output folder (default runs/sweep-NAME): points/LABEL/replica_K/, sweep.json, sweep.csv");
   sweep_cmd->add_option("--shard", sweep.shard, "run the share I of N (1 <= I <= N) of the points; default: all, or the SLURM array task");
+  sweep_cmd->add_option("--merge", sweep.merge, "assemble the tables (sweep.json, sweep.shard-I-of-N.json) in these folders into --out (default the first)");
   sweep_cmd->add_flag("-q,--quiet", g.quiet, "no progress output");
 
   std::string gui_scene;
@@ -143,7 +144,11 @@ int main(int argc, char** argv) {
       return run_command(g, run);
     }
     if (bench_cmd->parsed()) return bench_command(g, bench);
-    if (sweep_cmd->parsed()) return sweep_command(g, sweep);
+    if (sweep_cmd->parsed()) {
+      if (!sweep.merge.empty()) return sweep_merge_command(g, sweep);
+      if (sweep.file.empty()) throw std::runtime_error("silo sweep: give SWEEP.toml, or --merge DIR... to assemble shards");
+      return sweep_command(g, sweep);
+    }
     if (acc_cmd->parsed()) return accuracy_command(g, acc);
     if (analyze_cmd->parsed()) return analyze_command(g, an);
     if (render_cmd->parsed()) return render_command(g, file, out_dir);

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <stdexcept>
 #include <string>
 
@@ -176,6 +177,74 @@ int sweep_command(const GlobalOptions& g, const SweepOptions& o) {
                 status.c_str(), out.string().c_str(), stem.c_str());
   if (interrupted) return exit_code_for_stop(pipeline::stop_signal());
   return failed ? 3 : 0;
+}
+
+int sweep_merge_command(const GlobalOptions& g, const SweepOptions& o) {
+  // Every sweep.json and sweep.shard-I-of-N.json in the given folders: their rows, each (point, replica)
+  // once, in grid order; the per-point means computed again; one sweep.json / sweep.csv in --out.
+  std::vector<nlohmann::json> tables;
+  for (const std::string& d : o.merge) {
+    if (!fs::is_directory(d)) throw std::runtime_error("--merge " + d + ": not a folder");
+    for (const auto& e : fs::directory_iterator(d)) {
+      const std::string n = e.path().filename().string();
+      if (n == "sweep.json" || (n.rfind("sweep.shard-", 0) == 0 && e.path().extension() == ".json")) {
+        nlohmann::json t = read_summary(e.path());
+        if (!t.is_object() || !t.contains("rows")) throw std::runtime_error(e.path().string() + ": not a sweep table");
+        t["_from"] = e.path().string();
+        tables.push_back(std::move(t));
+      }
+    }
+  }
+  if (tables.empty()) throw std::runtime_error("--merge: no sweep.json or sweep.shard-*.json in the given folders");
+  const nlohmann::json& first = tables.front()["sweep"];
+  std::map<std::pair<int, int>, nlohmann::json> rows;  // (point, replica) -> row
+  std::vector<std::string> from;
+  for (const nlohmann::json& t : tables) {
+    if (t["sweep"]["name"] != first["name"] || t["sweep"]["points"] != first["points"] || t["sweep"]["replicas"] != first["replicas"])
+      throw std::runtime_error(t["_from"].get<std::string>() + ": another sweep (" + t["sweep"]["name"].dump() + ", " +
+                               t["sweep"]["points"].dump() + " points) than " + tables.front()["_from"].get<std::string>());
+    from.push_back(t["_from"].get<std::string>());
+    const fs::path base = fs::path(t["_from"].get<std::string>()).parent_path();
+    for (nlohmann::json row : t["rows"]) {
+      row["dir"] = (base / row["dir"].get<std::string>()).lexically_normal().string();
+      const std::pair<int, int> key{row["point"].get<int>(), row["replica"].get<int>()};
+      rows[key] = std::move(row);  // a later copy of the same run wins
+    }
+  }
+  std::vector<nlohmann::json> ordered;
+  nlohmann::json points = nlohmann::json::array();
+  std::vector<nlohmann::json> group;
+  auto close_point = [&]() {
+    if (group.empty()) return;
+    points.push_back({{"point", group[0]["point"]}, {"label", group[0]["label"]}, {"axes", group[0]["axes"]},
+                      {"means", point_means(group)}});
+    group.clear();
+  };
+  for (const auto& [key, row] : rows) {
+    if (!group.empty() && group[0]["point"].get<int>() != key.first) close_point();
+    group.push_back(row);
+    ordered.push_back(row);
+  }
+  close_point();
+  const std::size_t expected = first["points"].get<std::size_t>() * first["replicas"].get<std::size_t>();
+  std::size_t completed = 0;
+  for (const auto& r : ordered) completed += r["status"] == "completed" ? 1 : 0;
+  const fs::path out = o.out.empty() ? fs::path(o.merge.front()) : fs::path(o.out);
+  fs::create_directories(out);
+  nlohmann::json j;
+  j["sweep"] = first;
+  j["shard"] = {{"index", 1}, {"count", 1}, {"merged_from", from}};
+  j["status"] = completed == expected ? "completed" : "incomplete";
+  j["silo_version"] = silo_version();
+  j["silo_commit"] = silo_commit();
+  j["points"] = points;
+  j["rows"] = ordered;
+  write_atomically(out / "sweep.json", j.dump(2) + "\n");
+  write_atomically(out / "sweep.csv", sweep_csv(ordered));
+  if (!g.quiet)
+    std::printf("silo sweep --merge: %zu tables, %zu of %zu runs (%zu completed) -> %s/sweep.json, .csv\n", tables.size(),
+                ordered.size(), expected, completed, out.string().c_str());
+  return completed == expected ? 0 : 3;
 }
 
 }  // namespace silo::app

@@ -132,6 +132,29 @@ TEST(SweepCli, TableResumeAndShards) {
       EXPECT_EQ(row["discharge_rate_per_s"], s["discharge_rate_per_s"]);
     }
   EXPECT_NE(run_silo("sweep " + f + " --shard 3/2").code, 0);
+  // --merge assembles the shards: the serial table's rows, in grid order, and the same per-point means.
+  const std::string merged = dir + "/merged";
+  const Result m = run_silo("sweep --merge " + sh + " --out " + merged);
+  ASSERT_EQ(m.code, 0) << m.output;
+  const nlohmann::json mt = read_json(merged + "/sweep.json");
+  EXPECT_EQ(mt["status"], "completed");
+  ASSERT_EQ(mt["rows"].size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) {
+    for (const char* col : {"label", "replica", "seed", "state_hash", "discharge_rate_per_s", "wave_speed_m_per_s"})
+      EXPECT_EQ(mt["rows"][k][col], t["rows"][k][col]) << k << " " << col;
+  }
+  nlohmann::json merged_means = mt["points"][1]["means"], serial_means = t["points"][1]["means"];
+  merged_means.erase("wall_time_s");  // the only column that differs between two runs of the same point
+  serial_means.erase("wall_time_s");
+  EXPECT_EQ(merged_means, serial_means);
+  // A shard alone is an incomplete sweep, and says so (exit 3).
+  const Result half = run_silo("sweep --merge " + dir + "/half --out " + dir + "/half");
+  EXPECT_NE(half.code, 0);
+  fs::create_directories(dir + "/half");
+  fs::copy_file(sh + "/sweep.shard-1-of-2.json", dir + "/half/sweep.shard-1-of-2.json");
+  const Result one = run_silo("sweep --merge " + dir + "/half --out " + dir + "/half-out");
+  EXPECT_EQ(one.code, 3) << one.output;
+  EXPECT_EQ(read_json(dir + "/half-out/sweep.json")["status"], "incomplete");
 }
 
 }  // namespace
