@@ -132,6 +132,17 @@ TEST(SweepCli, TableResumeAndShards) {
       EXPECT_EQ(row["discharge_rate_per_s"], s["discharge_rate_per_s"]);
     }
   EXPECT_NE(run_silo("sweep " + f + " --shard 3/2").code, 0);
+  // Inside a SLURM array (task 1 of 0–1, as bench/slurm/sweep.sbatch runs it) the shard is 2/2.
+  {
+    const std::string slurm = dir + "/slurm";
+    const std::string cmd = cache_env() + "SLURM_ARRAY_TASK_ID=1 SLURM_ARRAY_TASK_MIN=0 SLURM_ARRAY_TASK_COUNT=2 " +
+                            std::string(SILO_BINARY) + " sweep " + f + " --quiet --out " + slurm + " 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    ASSERT_TRUE(fs::exists(slurm + "/sweep.shard-2-of-2.json"));
+    const nlohmann::json rows = read_json(slurm + "/sweep.shard-2-of-2.json")["rows"];
+    ASSERT_EQ(rows.size(), b["rows"].size());
+    for (std::size_t k = 0; k < rows.size(); ++k) EXPECT_EQ(rows[k]["state_hash"], b["rows"][k]["state_hash"]) << k;
+  }
   // --merge assembles the shards: the serial table's rows, in grid order, and the same per-point means.
   const std::string merged = dir + "/merged";
   const Result m = run_silo("sweep --merge " + sh + " --out " + merged);
