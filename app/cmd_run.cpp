@@ -210,7 +210,13 @@ int run_command(const GlobalOptions& g, const RunOptions& o) {
     rec.render_movie_median_s = t.mp4_ms / 1e3;
     if (!renderer->error().empty()) rec.warnings.push_back("render: " + renderer->error());
   }
+  // What the folder holds: the registered files (run.h5), the renderer's (written in place) and the summary.
   rec.outputs = out.committed_names();
+  for (const char* name : {"movie.mp4", "spacetime.png", "spacetime_anomaly.png"})
+    if (std::filesystem::exists(std::filesystem::path(out.path()) / name)) rec.outputs.push_back(name);
+  if (rec.frames_drawn > 0 && std::filesystem::is_directory(std::filesystem::path(out.path()) / "frames"))
+    rec.outputs.push_back("frames/ (" + std::to_string(rec.frames_drawn) + " PNG)");
+  rec.outputs.push_back("summary.json");
   write_summary(out, rec);
   out.commit_all();
   if (consumer_error) std::rethrow_exception(consumer_error);

@@ -1,6 +1,7 @@
 // The run's files as scripts use them: frames asked for by time match their baselines, a stored
 // run analyzes to the same waves, Ctrl-C leaves valid files, and foreign or corrupt HDF5 input is
 // refused clearly.
+#include <algorithm>
 #include <gtest/gtest.h>
 #include <hdf5.h>
 #include <nlohmann/json.hpp>
@@ -32,6 +33,11 @@ TEST(CliFiles, FramesPickedByTimeMatchTheirBaselines) {
   int n = 0;
   for (const auto& e : fs::directory_iterator(out + "/frames")) n += e.path().extension() == ".png";
   EXPECT_EQ(n, 2);
+  // summary.json lists what the folder holds (it listed run.h5 only).
+  const nlohmann::json outputs = read_json(out + "/summary.json")["outputs"];
+  for (const char* name : {"run.h5", "spacetime.png", "spacetime_anomaly.png", "frames/ (2 PNG)", "summary.json"})
+    EXPECT_NE(std::find(outputs.begin(), outputs.end(), name), outputs.end()) << name << " in " << outputs.dump();
+  EXPECT_EQ(std::find(outputs.begin(), outputs.end(), "movie.mp4"), outputs.end()) << outputs.dump();  // output.movie = false
   const char* names[] = {"tiny_t0.3", "tiny_t0.6"};
   for (int k = 0; k < 2; ++k) {
     silo::render::RgbImage img;
