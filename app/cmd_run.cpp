@@ -6,10 +6,12 @@
 // bounded blocking channel feeds the tracker, the store and the renderer.
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -151,7 +153,15 @@ int run_command(const GlobalOptions& g, const RunOptions& o) {
     consumer.add_sink(std::make_unique<StoreOutput>(scene, resume->store_path, run.heights_m()));
   else
     consumer.add_sink(std::make_unique<StoreOutput>(scene, out, run.heights_m()));
-  RenderOutput* renderer = add_render_sink(consumer, scene, out, o.no_render, progress);
+  // A resumed run's PNGs continue the numbering after the frames already in the folder (they used to
+  // start at 0 again and overwrite them).
+  int first_frame = 0;
+  if (resume && std::filesystem::is_directory(std::filesystem::path(out.path()) / "frames"))
+    for (const auto& f : std::filesystem::directory_iterator(std::filesystem::path(out.path()) / "frames")) {
+      const std::string n = f.path().filename().string();
+      if (n.rfind("frame_", 0) == 0 && f.path().extension() == ".png") first_frame = std::max(first_frame, std::atoi(n.c_str() + 6) + 1);
+    }
+  RenderOutput* renderer = add_render_sink(consumer, scene, out, o.no_render, progress, first_frame);
   if (resume) {
     // The stored columns and exits feed the tracker and the panel again (not the store).
     Frame before;

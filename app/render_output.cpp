@@ -63,13 +63,15 @@ double robust_range(const std::vector<double>& v) {
 }
 }  // namespace
 
-RenderOutput::RenderOutput(const Scene& scene, OutputDir& out, std::vector<double> heights_m)
+RenderOutput::RenderOutput(const Scene& scene, OutputDir& out, std::vector<double> heights_m, int first_frame_index)
     : scene_(scene),
       history_(heights_m),
       anomaly_history_(heights_m),
       baseline_(heights_m.size(), kAnomalyHalfWindow),
       vy_range_(vy_range_m_per_s(scene)) {
-  sink_ = std::make_unique<render::RunRenderSink>(out.path(), render_options(scene));
+  render::RenderOptions options = render_options(scene);
+  options.first_frame_index = first_frame_index;
+  sink_ = std::make_unique<render::RunRenderSink>(out.path(), options);
 }
 
 void RenderOutput::add_columns(const Frame& f) {

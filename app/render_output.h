@@ -28,7 +28,8 @@ void mark_waves(const analysis::RunWaves& now, render::FrameInput* in);
 
 class RenderOutput : public FrameSink {
  public:
-  RenderOutput(const Scene& scene, OutputDir& out, std::vector<double> heights_m);
+  // first_frame_index: the PNG numbering starts there (a resumed run continues after its frames).
+  RenderOutput(const Scene& scene, OutputDir& out, std::vector<double> heights_m, int first_frame_index = 0);
   void consume(const Frame& f, const WaveTrackers& trackers) override;
   void finish(const analysis::RunWaves& report) override;
   void replay(const Frame& f) override { add_columns(f); }

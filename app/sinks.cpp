@@ -4,10 +4,11 @@
 
 namespace silo::app {
 
-RenderOutput* add_render_sink(RunConsumer& consumer, const Scene& scene, OutputDir& out, bool no_render, Progress& progress) {
+RenderOutput* add_render_sink(RunConsumer& consumer, const Scene& scene, OutputDir& out, bool no_render, Progress& progress,
+                              int first_frame_index) {
   if (no_render || !(scene.output.png || scene.output.movie)) return nullptr;
   try {
-    auto r = std::make_unique<RenderOutput>(scene, out, consumer.trackers().flow.heights_m());
+    auto r = std::make_unique<RenderOutput>(scene, out, consumer.trackers().flow.heights_m(), first_frame_index);
     RenderOutput* raw = r.get();
     consumer.add_sink(std::move(r));
     return raw;

@@ -11,6 +11,7 @@ namespace silo::app {
 class RenderOutput;
 // Adds the renderer unless --no-render or the scene draws nothing; returns it (nullptr if none). A
 // renderer that cannot start (no OSMesa) is a warning, not a failure: the run still measures and stores.
-RenderOutput* add_render_sink(RunConsumer& consumer, const Scene& scene, OutputDir& out, bool no_render, Progress& progress);
+RenderOutput* add_render_sink(RunConsumer& consumer, const Scene& scene, OutputDir& out, bool no_render, Progress& progress,
+                              int first_frame_index = 0);
 
 }  // namespace silo::app

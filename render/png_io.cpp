@@ -76,8 +76,8 @@ bool read_png(const std::string& path, RgbImage* img, std::string* error) {
   return true;
 }
 
-PngWriter::PngWriter(std::string dir, std::string prefix, PngOptions opt)
-    : dir_(std::move(dir)), prefix_(std::move(prefix)), opt_(opt) {
+PngWriter::PngWriter(std::string dir, std::string prefix, PngOptions opt, int first_index)
+    : dir_(std::move(dir)), prefix_(std::move(prefix)), opt_(opt), count_(first_index) {
   std::error_code ec;
   std::filesystem::create_directories(dir_, ec);
 }

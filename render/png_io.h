@@ -22,10 +22,11 @@ bool read_png(const std::string& path, RgbImage* img, std::string* error = nullp
 class PngWriter {
  public:
   // Frames go to dir (created if missing) named prefix + 6-digit index + ".png".
-  explicit PngWriter(std::string dir, std::string prefix = "frame_", PngOptions opt = {});
+  // The first frame gets index first_index (0, or the frames already there when a run resumes).
+  explicit PngWriter(std::string dir, std::string prefix = "frame_", PngOptions opt = {}, int first_index = 0);
   // Writes the next frame; returns its path, or "" on failure (see error()).
   std::string write(const RgbImage& img);
-  // Frames written so far.
+  // The index the next frame gets (frames written so far, plus first_index).
   int count() const { return count_; }
   // Last error message.
   const std::string& error() const { return error_; }

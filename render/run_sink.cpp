@@ -34,7 +34,7 @@ bool parse_window(const std::string& text, WindowM* out) {
 RunRenderSink::RunRenderSink(const std::string& out_dir, const RenderOptions& opt)
     : out_dir_(out_dir), opt_(opt), renderer_(std::make_unique<FrameRenderer>(opt.width_px, opt.height_px)) {
   std::filesystem::create_directories(out_dir_);
-  if (opt_.png) png_ = std::make_unique<PngWriter>((std::filesystem::path(out_dir_) / "frames").string());
+  if (opt_.png) png_ = std::make_unique<PngWriter>((std::filesystem::path(out_dir_) / "frames").string(), "frame_", PngOptions{}, opt_.first_frame_index);
   if (opt_.mp4) {
     mp4_ = std::make_unique<Mp4Writer>();
     Mp4Options mo;

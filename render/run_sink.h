@@ -29,6 +29,7 @@ struct RenderOptions {
   std::optional<WindowM> zoom;       // silo window (unset = the filled column)
   int spacetime_width_px = 1920;     // whole-run spacetime image size
   int spacetime_height_px = 1080;
+  int first_frame_index = 0;         // index of the first PNG (a resumed run continues its numbering)
 };
 
 // Median timings per frame, ms.

@@ -114,6 +114,43 @@ TEST(CliFiles, InterruptStopsCleanlyWithValidFiles) {
   EXPECT_EQ(resumed.code, 0) << resumed.output;
 }
 
+// A resumed run's frames continue the numbering: the frames written before the stop are kept as they
+// were (they used to be overwritten from frame_000000 on), and the new ones follow them.
+TEST(CliFiles, ResumeContinuesTheFrameNumbering) {
+  const std::string out = fresh_dir("cli-resume-frames");
+  const pid_t pid = spawn_silo({"run", tiny(), "--quiet", "--out", out, "--set", "drain=60", "--set", "output.movie=false"});
+  ASSERT_GE(pid, 0);
+  for (int k = 0; k < 600 && !fs::exists(out + "/frames/frame_000002.png"); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  ASSERT_EQ(WEXITSTATUS(status), 130);
+  auto frames = [&]() {
+    std::vector<std::string> v;
+    for (const auto& e : fs::directory_iterator(out + "/frames"))
+      if (e.path().extension() == ".png") v.push_back(e.path().filename().string());
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  auto bytes = [](const std::string& p) {
+    std::ifstream f(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(f), {});
+  };
+  const std::vector<std::string> before = frames();
+  ASSERT_GE(before.size(), 3u);
+  const std::string first = bytes(out + "/frames/" + before.front());
+  const double t = read_json(out + "/summary.json")["interrupted"]["at_simulated_time_s"].get<double>();
+  const Result r = run_silo("run --resume " + out + "/run.h5 --quiet --set output.movie=false --set drain=" + std::to_string(t + 0.5));
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::vector<std::string> after = frames();
+  EXPECT_GT(after.size(), before.size());
+  EXPECT_EQ(bytes(out + "/frames/" + before.front()), first);  // not overwritten
+  char next[32];
+  std::snprintf(next, sizeof next, "frame_%06zu.png", before.size());
+  EXPECT_TRUE(fs::exists(out + "/frames/" + next)) << "the first resumed frame is " << next;
+}
+
 // Ctrl-C while settling (the default scene, 4000 spheres, settled afresh: several seconds) stops the run
 // with exit 130 and a summary that says it was interrupted while settling; nothing is cached. SIGTERM in
 // the drain exits 143 (128 + 15), and its summary says which signal.
