@@ -222,6 +222,7 @@ int run_command(const GlobalOptions& g, const RunOptions& o) {
   }
   // What the folder holds: the registered files (run.h5), the renderer's (written in place) and the summary.
   rec.outputs = out.committed_names();
+  if (resume) rec.outputs.push_back("run.h5");  // reopened in place, not registered
   for (const char* name : {"movie.mp4", "spacetime.png", "spacetime_anomaly.png"})
     if (std::filesystem::exists(std::filesystem::path(out.path()) / name)) rec.outputs.push_back(name);
   if (rec.frames_drawn > 0 && std::filesystem::is_directory(std::filesystem::path(out.path()) / "frames"))

@@ -61,6 +61,12 @@ void write_summary(OutputDir& out, const RunRecord& r) {
   j["discharge"] = analysis::to_json(r.discharge);
   j["max_overlap_ratio"] = r.max_overlap_ratio;
   j["packing_settled"] = analysis::to_json(r.packing_settled);
+  if (r.resumed_from_step >= 0) {
+    // A resumed run starts from its checkpoint, mid-drain: there is no settled packing to measure.
+    j["packing_settled"]["notes"].push_back("measured at the resume point (step " + std::to_string(r.resumed_from_step) +
+                                            "), not after the settle: the settled packing is in the first run's summary");
+    j["packing_settled"]["measured_at"] = "resume point";
+  }
   j["packing_mid_drain"] = analysis::to_json(r.packing_flow);
   j["bulk_volume_fraction"] = number_or_null(r.packing_settled.bulk.phi);
   j["coordination_number"] = number_or_null(r.packing_settled.bulk.coordination);

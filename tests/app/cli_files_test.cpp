@@ -149,6 +149,12 @@ TEST(CliFiles, ResumeContinuesTheFrameNumbering) {
   char next[32];
   std::snprintf(next, sizeof next, "frame_%06zu.png", before.size());
   EXPECT_TRUE(fs::exists(out + "/frames/" + next)) << "the first resumed frame is " << next;
+  // The resumed summary lists the folder's files (it listed none) and says where its packing was measured.
+  const nlohmann::json s = read_json(out + "/summary.json");
+  const nlohmann::json outputs = s["outputs"];
+  for (const char* name : {"run.h5", "summary.json"})
+    EXPECT_NE(std::find(outputs.begin(), outputs.end(), name), outputs.end()) << name << " in " << outputs.dump();
+  EXPECT_EQ(s["packing_settled"]["measured_at"], "resume point");
 }
 
 // Ctrl-C while settling (the default scene, 4000 spheres, settled afresh: several seconds) stops the run
