@@ -68,6 +68,47 @@ int exit_code_for_stop(int signal) { return signal == SIGTERM ? 143 : 130; }
 
 namespace {
 
+// A resumed run's movie: the part written before the stop is set aside (movie.before-resume.mp4) while
+// the resumed part is written, then the two are joined (ffmpeg's concat demuxer, streams copied: the same
+// encoder settings) into movie.mp4. Returns a warning, or "" when joined or when there was nothing to join.
+const char* kMovieBefore = "movie.before-resume.mp4";
+
+void set_movie_aside(const std::filesystem::path& dir) {
+  std::error_code ec;
+  if (std::filesystem::exists(dir / "movie.mp4")) std::filesystem::rename(dir / "movie.mp4", dir / kMovieBefore, ec);
+}
+
+std::string join_movies(const std::filesystem::path& dir) {
+  std::error_code ec;
+  const auto before = dir / kMovieBefore, after = dir / "movie.mp4";
+  if (!std::filesystem::exists(before)) return "";
+  if (!std::filesystem::exists(after)) {  // no movie this time (--no-render): keep the earlier one as it was
+    std::filesystem::rename(before, after, ec);
+    return "";
+  }
+  const auto list = dir / "movie.concat.txt", joined = dir / "movie.joined.mp4";
+  {
+    std::ofstream f(list);
+    f << "file '" << kMovieBefore << "'\nfile 'movie.mp4'\n";
+  }
+  const std::string cmd = "cd '" + dir.string() + "' && ffmpeg -loglevel error -y -f concat -safe 0 -i movie.concat.txt -c copy movie.joined.mp4 2>&1";
+  const int rc = std::system(cmd.c_str());
+  std::filesystem::remove(list, ec);
+  if (rc != 0 || !std::filesystem::exists(joined)) {
+    std::filesystem::remove(joined, ec);
+    return std::string("movie.mp4 holds the resumed part only (joining it to ") + kMovieBefore + " failed: ffmpeg status " +
+           std::to_string(rc) + ")";
+  }
+  std::filesystem::rename(joined, after, ec);
+  if (ec) return "cannot rename movie.joined.mp4 to movie.mp4: " + ec.message();
+  std::filesystem::remove(before, ec);
+  return "";
+}
+
+}  // namespace
+
+namespace {
+
 ResumeState read_resume(const RunOptions& o) {
   ResumeState r;
   r.store_path = o.resume;
@@ -161,6 +202,7 @@ int run_command(const GlobalOptions& g, const RunOptions& o) {
       const std::string n = f.path().filename().string();
       if (n.rfind("frame_", 0) == 0 && f.path().extension() == ".png") first_frame = std::max(first_frame, std::atoi(n.c_str() + 6) + 1);
     }
+  if (resume && !o.no_render) set_movie_aside(out.path());
   RenderOutput* renderer = add_render_sink(consumer, scene, out, o.no_render, progress, first_frame);
   if (resume) {
     // The stored columns and exits feed the tracker and the panel again (not the store).
@@ -210,6 +252,11 @@ int run_command(const GlobalOptions& g, const RunOptions& o) {
   rec.sample_interval_s = run.schedule().sample_every * scene.sim.dt_s;
   rec.frames_drawn = consumer.frames_drawn();
   rec.waves = consumer.finish();
+  // The movie is closed now: a resumed run's two parts are joined.
+  if (resume) {
+    const std::string w = join_movies(out.path());
+    if (!w.empty()) rec.warnings.push_back(w);
+  }
   rec.discharge = analysis::fit_discharge(consumer.exit_times_s(), 0.0);  // t = 0 is the opening
   rec.wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
   rec.state_hash = e.state_hash();

@@ -157,6 +157,33 @@ TEST(CliFiles, ResumeContinuesTheFrameNumbering) {
   EXPECT_EQ(s["packing_settled"]["measured_at"], "resume point");
 }
 
+// A resumed run's movie holds the whole run: the part before the stop joined to the resumed part, one
+// movie frame per PNG frame (counted by ffprobe).
+TEST(CliFiles, ResumeJoinsTheMovie) {
+  const std::string out = fresh_dir("cli-resume-movie");
+  const pid_t pid = spawn_silo({"run", tiny(), "--quiet", "--out", out, "--set", "drain=60"});
+  ASSERT_GE(pid, 0);
+  for (int k = 0; k < 600 && !fs::exists(out + "/frames/frame_000003.png"); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  ASSERT_EQ(WEXITSTATUS(status), 130);
+  ASSERT_TRUE(fs::exists(out + "/movie.mp4"));
+  const double t = read_json(out + "/summary.json")["interrupted"]["at_simulated_time_s"].get<double>();
+  const Result r = run_silo("run --resume " + out + "/run.h5 --quiet --set drain=" + std::to_string(t + 0.5));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_FALSE(fs::exists(out + "/movie.before-resume.mp4"));
+  int pngs = 0;
+  for (const auto& e : fs::directory_iterator(out + "/frames")) pngs += e.path().extension() == ".png";
+  const Result probe = run_silo_raw("ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 " +
+                                    out + "/movie.mp4");
+  ASSERT_EQ(probe.code, 0) << probe.output;
+  EXPECT_EQ(std::atoi(probe.output.c_str()), pngs) << probe.output;
+  const nlohmann::json s = read_json(out + "/summary.json");
+  for (const auto& w : s["warnings"]) EXPECT_EQ(w.get<std::string>().find("movie"), std::string::npos) << w;
+}
+
 // Ctrl-C while settling (the default scene, 4000 spheres, settled afresh: several seconds) stops the run
 // with exit 130 and a summary that says it was interrupted while settling; nothing is cached. SIGTERM in
 // the drain exits 143 (128 + 15), and its summary says which signal.

@@ -22,6 +22,18 @@ struct Result {
 
 inline std::string cache_env() { return "SILO_CACHE_DIR=" + ::testing::TempDir() + "/silo-cli-cache "; }
 
+// Any shell command (stdout and stderr together), e.g. ffprobe on a run's movie.
+inline Result run_silo_raw(const std::string& command) {
+  Result r{-1, ""};
+  FILE* p = popen((command + " 2>&1").c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf;
+  while (fgets(buf.data(), buf.size(), p)) r.output += buf.data();
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
 inline Result run_silo(const std::string& args) {
   const std::string cmd = cache_env() + std::string(SILO_BINARY) + " " + args + " 2>&1";
   Result r{-1, ""};
