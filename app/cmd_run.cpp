@@ -114,6 +114,24 @@ ResumeState read_resume(const RunOptions& o) {
   r.store_path = o.resume;
   r.dir = std::filesystem::path(o.resume).parent_path().string();
   if (r.dir.empty()) r.dir = ".";
+  // What a resume cannot honour is refused, not ignored: the scene is the run's own (/scene), the
+  // outputs go to the run's folder, and only the drain time and the output keys may change (anything
+  // else would continue a checkpoint under other physics while summary.json and /scene disagree).
+  if (!o.scene.empty())
+    throw std::runtime_error("--resume takes the scene from " + o.resume + "'s /scene; drop the scene file " + o.scene);
+  if (o.out != RunOptions{}.out) {
+    std::error_code ec;
+    if (!std::filesystem::equivalent(o.out, r.dir, ec))
+      throw std::runtime_error("--resume writes into the run's own folder " + r.dir + "; drop --out " + o.out +
+                               " (or copy the folder first and resume the copy)");
+  }
+  for (const auto& set : o.sets) {
+    const std::string key = resolve_alias(set.substr(0, set.find('=')));
+    if (key != "protocol.drain_time_s" && key.rfind("output.", 0) != 0 && key.rfind("render.", 0) != 0)
+      throw std::runtime_error("--resume cannot change " + key + " (" + set +
+                               "): the checkpoint was made under the run's own scene; only protocol.drain_time_s and "
+                               "the output.* and render.* keys can be set; start a new run for other values");
+  }
   store::StoreReader reader(o.resume);
   if (!reader.has_checkpoint()) throw std::runtime_error(o.resume + ": no /checkpoint to resume from");
   r.scene = scene_from_attributes(reader.read_scene_attributes(), o.resume);

@@ -184,6 +184,26 @@ TEST(CliFiles, ResumeJoinsTheMovie) {
   for (const auto& w : s["warnings"]) EXPECT_EQ(w.get<std::string>().find("movie"), std::string::npos) << w;
 }
 
+// --resume refuses what it cannot honour (it used to ignore --out and a scene file, and to continue
+// under a changed modulus while summary.json and /scene disagreed), and still takes the drain time.
+TEST(CliFiles, ResumeRefusesWhatItCannotHonour) {
+  const std::string out = fresh_dir("cli-resume-refuse");
+  ASSERT_EQ(run_silo("run " + tiny() + " --quiet --no-render --out " + out + " --set drain=0.6").code, 0);
+  const std::string h5 = out + "/run.h5";
+  Result r = run_silo("run --resume " + h5 + " --quiet --no-render --set E=1e6");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("cannot change particles.youngs_modulus_pa"), std::string::npos) << r.output;
+  r = run_silo("run --resume " + h5 + " --quiet --no-render --out " + out + "-elsewhere");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("drop --out"), std::string::npos) << r.output;
+  r = run_silo("run " + tiny() + " --resume " + h5 + " --quiet --no-render");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("drop the scene file"), std::string::npos) << r.output;
+  EXPECT_EQ(read_json(out + "/summary.json")["scene"]["particles.youngs_modulus_pa"], 1e5);  // untouched
+  r = run_silo("run --resume " + h5 + " --quiet --no-render --out " + out + " --set drain=0.8");
+  EXPECT_EQ(r.code, 0) << r.output;  // its own folder named, and a longer drain: fine
+}
+
 // Ctrl-C while settling (the default scene, 4000 spheres, settled afresh: several seconds) stops the run
 // with exit 130 and a summary that says it was interrupted while settling; nothing is cached. SIGTERM in
 // the drain exits 143 (128 + 15), and its summary says which signal.
