@@ -14,14 +14,25 @@
 #include "app/scene_file.h"
 #include "app/store/analysis_bridge.h"
 #include "app/store/store_reader.h"
+#include "app/scene_file.h"
+#include "app/scene_keys.h"
 #include "app/store_output.h"
 
 namespace silo::app {
 
-int render_command(const GlobalOptions& g, const std::string& file, const std::string& out_dir) {
+int render_command(const GlobalOptions& g, const std::string& file, const std::string& out_dir,
+                   const std::vector<std::string>& sets) {
   store::StoreReader reader(file);
   if (!reader.written_by_silo()) throw std::runtime_error(file + ": not a silo run file (no /scene written by silo); nothing to render");
-  const Scene scene = scene_from_attributes(reader.read_scene_attributes(), file);
+  Scene scene = scene_from_attributes(reader.read_scene_attributes(), file);
+  // How to draw may change (frame size, panel, colour range, movie or not); what was simulated may not.
+  for (const std::string& set : sets) {
+    const std::string key = resolve_alias(set.substr(0, set.find('=')));
+    if (key.rfind("output.", 0) != 0 && key.rfind("render.", 0) != 0)
+      throw std::runtime_error("silo render --set " + set + ": only output.* and render.* keys change a drawing of a stored run");
+    apply_override(scene, set);
+  }
+  validate_scene(scene);
   const auto frames = reader.list_frames();
   if (frames.empty()) throw std::runtime_error(file + ": holds no frames (/frames is empty; was output.store_frames off?)");
   const analysis::SpacetimeField field = store::to_field(reader.read_spacetime());

@@ -70,7 +70,8 @@ int analyze_command(const GlobalOptions& g, const AnalyzeOptions& o);
 // silo analyze DIR (the output folder of silo run --replicas): every replica's run.h5 analysed again and
 // the replica statistics computed again, into DIR/replicas_reanalyzed.json.
 int reanalyze_replicas_command(const GlobalOptions& g, const AnalyzeOptions& o);
-int render_command(const GlobalOptions& g, const std::string& file, const std::string& out);
+int render_command(const GlobalOptions& g, const std::string& file, const std::string& out,
+                   const std::vector<std::string>& sets = {});
 int gui_command(const GlobalOptions& g, const std::string& scene, const std::vector<std::string>& sets,
                 const std::string& script = "");
 

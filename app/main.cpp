@@ -100,6 +100,8 @@ int main(int argc, char** argv) {
   auto* render_cmd = cli.add_subcommand("render", "draw the frames of a stored run again, without simulating");
   render_cmd->add_option("file", file, "RUN.h5")->required();
   render_cmd->add_option("--out", out_dir, "output folder")->capture_default_str();
+  std::vector<std::string> render_sets;
+  render_cmd->add_option("--set", render_sets, "change how it is drawn: output.* and render.* keys (e.g. output.frame_width_px=640)");
 
   SweepOptions sweep;
   auto* sweep_cmd = cli.add_subcommand("sweep", "run every point of a sweep file (axes of scene keys, replicas) and tabulate them");
@@ -151,7 +153,7 @@ int main(int argc, char** argv) {
     }
     if (acc_cmd->parsed()) return accuracy_command(g, acc);
     if (analyze_cmd->parsed()) return analyze_command(g, an);
-    if (render_cmd->parsed()) return render_command(g, file, out_dir);
+    if (render_cmd->parsed()) return render_command(g, file, out_dir, render_sets);
     if (gui_cmd->parsed()) return gui_command(g, gui_scene, gui_sets, gui_script);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "silo: error: %s\n", e.what());

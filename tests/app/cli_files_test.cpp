@@ -87,6 +87,22 @@ TEST(CliFiles, RenderRedrawsTheRunsFramesExactly) {
   EXPECT_GE(compared, 3);
 }
 
+// silo render --set changes how a stored run is drawn (here the frame size), never what was simulated.
+TEST(CliFiles, RenderTakesDrawingKeys) {
+  const std::string out = fresh_dir("cli-render-set");
+  ASSERT_EQ(run_silo("run " + tiny() + " --quiet --out " + out + " --set output.frame_interval_s=0.4 --set output.movie=false").code, 0);
+  const Result r = run_silo("--quiet render " + out + "/run.h5 --out " + out + "/small --set output.frame_width_px=480 --set output.frame_height_px=360");
+  ASSERT_EQ(r.code, 0) << r.output;
+  silo::render::RgbImage img;
+  std::string err;
+  ASSERT_TRUE(silo::render::read_png(out + "/small/frames/frame_000000.png", &img, &err)) << err;
+  EXPECT_EQ(img.width, 480);
+  EXPECT_EQ(img.height, 360);
+  const Result bad = run_silo("--quiet render " + out + "/run.h5 --out " + out + "/bad --set E=1e6");
+  EXPECT_EQ(bad.code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("only output.* and render.* keys"), std::string::npos) << bad.output;
+}
+
 // SIGINT: the run stops at the next chunk, closes run.h5 and the movie valid, and summary.json says
 // it was interrupted and when.
 TEST(CliFiles, InterruptStopsCleanlyWithValidFiles) {
