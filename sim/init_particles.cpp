@@ -1,6 +1,8 @@
 #include "sim/init_particles.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -81,11 +83,14 @@ void create_random(const SimConfig& cfg, SplitMix64& rng, Particles& p) {
 }  // namespace
 
 int lattice_capacity(const SimConfig& cfg, double spacing, double height) {
+  // Counted in doubles and capped at INT_MAX: a wide, tall silo (W = 1e6 m, H = 1e4 m) holds more sites
+  // than an int (it overflowed to "at most -1786870108 fit").
   const double R = cfg.radius_m(), pitch = spacing * std::sqrt(3.0) / 2.0;
-  const int rows = static_cast<int>(std::floor((height - 2 * R - 0.01 * cfg.diameter_m) / pitch)) + 1;
-  const int even = static_cast<int>(std::floor((cfg.width_m - cfg.diameter_m - 2 * kLatticeJitter * cfg.diameter_m) / spacing)) + 1;
-  const int odd = static_cast<int>(std::floor((cfg.width_m - cfg.diameter_m - 2 * kLatticeJitter * cfg.diameter_m - 0.5 * spacing) / spacing)) + 1;
-  return (rows + 1) / 2 * even + rows / 2 * odd;
+  const double rows = std::max(0.0, std::floor((height - 2 * R - 0.01 * cfg.diameter_m) / pitch) + 1);
+  const double even = std::max(0.0, std::floor((cfg.width_m - cfg.diameter_m - 2 * kLatticeJitter * cfg.diameter_m) / spacing) + 1);
+  const double odd = std::max(0.0, std::floor((cfg.width_m - cfg.diameter_m - 2 * kLatticeJitter * cfg.diameter_m - 0.5 * spacing) / spacing) + 1);
+  const double sites = std::ceil(rows / 2) * even + std::floor(rows / 2) * odd;
+  return sites >= static_cast<double>(std::numeric_limits<int>::max()) ? std::numeric_limits<int>::max() : static_cast<int>(sites);
 }
 
 void create_particles(const SimConfig& cfg, SplitMix64& rng, Particles& p) {

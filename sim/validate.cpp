@@ -45,7 +45,8 @@ std::vector<ConfigIssue> validate(const SimConfig& c) {
   if (c.poisson_ratio == 0.5) out.push_back({"particles.poisson_ratio", "0.5", "must be in (-1, 0.5)"});
   range("particles.restitution", c.restitution, 0, 1, true, "must be in (0, 1]");
   range("particles.friction", c.friction, 0, 10, false, "must be >= 0");
-  range("silo.width_m", c.width_m, c.diameter_m, 1e6, false, "must be at least one particle diameter");
+  // One lattice column needs d plus its ±0.01 d jitter (widths of 1 to 1.02 d passed, then "at most 0 fit").
+  range("silo.width_m", c.width_m, 1.02 * c.diameter_m, 1e6, false, "must be at least 1.02 particle diameters (one column of spheres with its jitter)");
   range("silo.height_m", c.height_m, c.diameter_m, 1e7, false, "must be at least one particle diameter");
   if (c.dimension == Dimension::Quasi2D)
     range("silo.depth_m", c.depth_m, c.diameter_m, 1e6, false, "must be at least one particle diameter (1.1 d in the paper)");

@@ -1,6 +1,8 @@
 // Bad input is refused before anything runs, with the key, the value and the allowed range.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "sim/validate.h"
 
 namespace silo::sim {
@@ -39,6 +41,27 @@ TEST(Validate, MoreParticlesThanFit) {
   c.count = 60000;  // a hexagonal packing of 63.1 x 700 m holds ~49,000
   const std::string m = issues_of(c);
   EXPECT_NE(m.find("particles.count = 60000: more particles than fit: at most"), std::string::npos) << m;
+}
+
+TEST(Validate, HugeSilosDoNotOverflowTheCount) {
+  // W = 1e6 m, H = 1e4 m holds ~6e9 lattice sites: more than an int (it reported "at most -1786870108
+  // fit"); 100 spheres fit, and 1e9 of them are not refused for want of room.
+  SimConfig c;
+  c.width_m = 1e6;
+  c.height_m = 1e4;
+  c.count = 100;
+  const std::string m = issues_of(c);
+  EXPECT_EQ(m.find("more particles than fit"), std::string::npos) << m;
+  EXPECT_EQ(max_particles_that_fit(c), std::numeric_limits<int>::max());
+}
+
+TEST(Validate, ASiloNarrowerThanOneColumnIsRefusedAsSuch) {
+  // 1.01 d passed the width check and then failed as "at most 0 fit".
+  SimConfig c;
+  c.width_m = 1.01;
+  c.outlet_width_m = 0.5;
+  const std::string m = issues_of(c);
+  EXPECT_NE(m.find("silo.width_m = 1.01: must be at least 1.02 particle diameters"), std::string::npos) << m;
 }
 
 TEST(Validate, TimeStepBeyondStabilityLimitNamesTheLimit) {
