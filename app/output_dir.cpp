@@ -1,4 +1,5 @@
 #include "app/output_dir.h"
+#include <fstream>
 
 #include <unistd.h>
 
@@ -29,6 +30,17 @@ void OutputDir::commit_all() {
     const std::string from = path_ + "/" + n + ".partial", to = path_ + "/" + n;
     if (std::filesystem::exists(from)) std::rename(from.c_str(), to.c_str());
   }
+}
+
+void write_text_atomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".partial";
+  {
+    std::ofstream f(tmp);
+    if (!f) throw std::runtime_error("cannot write " + tmp);
+    f << text;
+    if (!f) throw std::runtime_error("cannot write " + tmp);
+  }
+  std::filesystem::rename(tmp, path);
 }
 
 }  // namespace silo::app

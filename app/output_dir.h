@@ -21,4 +21,8 @@ class OutputDir {
   std::vector<std::string> names_;
 };
 
+// Writes text to path through path.partial and a rename: readers see the old file or the new one, never
+// half of one (replicas.json, sweep.json, sweep.csv). Throws naming the file if it cannot be written.
+void write_text_atomically(const std::string& path, const std::string& text);
+
 }  // namespace silo::app

@@ -45,4 +45,12 @@ void Progress::message(const std::string& line) {
   std::fprintf(stderr, "%s\n", line.c_str());
 }
 
+std::string format_duration(double s) {
+  char b[32];
+  if (s < 120) std::snprintf(b, sizeof b, "%.0f s", s);
+  else if (s < 7200) std::snprintf(b, sizeof b, "%.1f min", s / 60);
+  else std::snprintf(b, sizeof b, "%.1f h", s / 3600);
+  return b;
+}
+
 }  // namespace silo::app

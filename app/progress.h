@@ -6,6 +6,9 @@
 
 namespace silo::app {
 
+// A duration for progress lines and ETAs: "42 s", "3.5 min", "2.1 h".
+std::string format_duration(double seconds);
+
 class Progress {
  public:
   Progress(bool quiet, double plain_interval_s = 10.0);

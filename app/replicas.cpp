@@ -1,4 +1,6 @@
 #include "app/replicas.h"
+#include "app/progress.h"
+#include "app/output_dir.h"
 
 #include <chrono>
 #include <cmath>
@@ -254,27 +256,6 @@ nlohmann::json aggregate_replicas(const std::vector<nlohmann::json>& summaries, 
           {"quantities", q}};
 }
 
-namespace {
-
-void write_json_atomically(const std::string& path, const nlohmann::json& j) {
-  const std::string tmp = path + ".partial";
-  {
-    std::ofstream f(tmp);
-    if (!f) throw std::runtime_error("cannot write " + tmp);
-    f << j.dump(2) << "\n";
-  }
-  std::filesystem::rename(tmp, path);
-}
-
-std::string seconds(double s) {
-  char b[32];
-  if (s < 120) std::snprintf(b, sizeof b, "%.0f s", s);
-  else std::snprintf(b, sizeof b, "%.1f min", s / 60);
-  return b;
-}
-
-}  // namespace
-
 void print_replica_table(const nlohmann::json& agg, std::size_t n_summaries) {
   for (const Quantity& quantity : kQuantities) {
     const nlohmann::json& q = agg["quantities"][quantity.name];
@@ -323,7 +304,7 @@ int replicas_command(const GlobalOptions& g, const RunOptions& o) {
         "positions and velocities), so each replica settles a packing of its own";
     j["runs"] = runs;
     j["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    write_json_atomically(o.out + "/replicas.json", j);
+    write_text_atomically(o.out + "/replicas.json", j.dump(2) + "\n");
   };
 
   // Ctrl-C anywhere in the loop (a settle included) asks the current replica to stop; none starts after it.
@@ -340,7 +321,7 @@ int replicas_command(const GlobalOptions& g, const RunOptions& o) {
     rk.no_render = o.no_render || (k > 0 && !o.render_replicas);
     rk.sets.push_back("protocol.seed=" + std::to_string(seed));
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    std::string eta = k == 0 ? "" : ", overall ETA " + seconds(elapsed / k * (n - k));
+    std::string eta = k == 0 ? "" : ", overall ETA " + format_duration(elapsed / k * (n - k));
     say("replicas: replica " + std::to_string(k + 1) + "/" + std::to_string(n) + " (seed " + std::to_string(seed) +
         ") -> " + rk.out + "/" + eta);
     const auto t0 = std::chrono::steady_clock::now();
@@ -380,8 +361,8 @@ int replicas_command(const GlobalOptions& g, const RunOptions& o) {
           " complete");
       break;
     }
-    say("replicas: replica " + std::to_string(k + 1) + "/" + std::to_string(n) + " done in " + seconds(wall) +
-        (k + 1 < n ? "; overall ETA " + seconds(total / (k + 1) * (n - k - 1)) : ""));
+    say("replicas: replica " + std::to_string(k + 1) + "/" + std::to_string(n) + " done in " + format_duration(wall) +
+        (k + 1 < n ? "; overall ETA " + format_duration(total / (k + 1) * (n - k - 1)) : ""));
     write_aggregate("running");
   }
   pipeline::uninstall_stop_handlers();

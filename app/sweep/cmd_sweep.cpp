@@ -16,6 +16,8 @@
 #include <string>
 
 #include "app/commands.h"
+#include "app/progress.h"
+#include "app/output_dir.h"
 #include "app/pipeline/signals.h"
 #include "app/scene_file.h"
 #include "app/sweep/sweep_spec.h"
@@ -27,24 +29,6 @@ namespace silo::app {
 namespace {
 
 namespace fs = std::filesystem;
-
-void write_atomically(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".partial";
-  {
-    std::ofstream f(tmp);
-    if (!f) throw std::runtime_error("cannot write " + tmp.string());
-    f << text;
-  }
-  fs::rename(tmp, path);
-}
-
-std::string seconds(double s) {
-  char b[32];
-  if (s < 120) std::snprintf(b, sizeof b, "%.0f s", s);
-  else if (s < 7200) std::snprintf(b, sizeof b, "%.1f min", s / 60);
-  else std::snprintf(b, sizeof b, "%.1f h", s / 3600);
-  return b;
-}
 
 // The shard from --shard I/N, else from a SLURM array task, else 1/1.
 std::pair<int, int> shard_of(const SweepOptions& o) {
@@ -114,8 +98,8 @@ int sweep_command(const GlobalOptions& g, const SweepOptions& o) {
     j["silo_commit"] = silo_commit();
     j["points"] = points;
     j["rows"] = rows;
-    write_atomically(out / (stem + ".json"), j.dump(2) + "\n");
-    write_atomically(out / (stem + ".csv"), sweep_csv(rows));
+    write_text_atomically((out / (stem + ".json")).string(), j.dump(2) + "\n");
+    write_text_atomically((out / (stem + ".csv")).string(), sweep_csv(rows));
   };
 
   pipeline::install_stop_handlers();
@@ -138,8 +122,8 @@ int sweep_command(const GlobalOptions& g, const SweepOptions& o) {
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
         const int left = runs_total - runs_done;
         say("sweep: run " + std::to_string(runs_done + 1) + "/" + std::to_string(runs_total) + " " + p.label + " replica " +
-            std::to_string(k) + (runs_fresh > 0 ? ", ETA " + seconds(fresh_wall / runs_fresh * left) : "") + " (" +
-            seconds(elapsed) + " so far)");
+            std::to_string(k) + (runs_fresh > 0 ? ", ETA " + format_duration(fresh_wall / runs_fresh * left) : "") + " (" +
+            format_duration(elapsed) + " so far)");
         GlobalOptions quiet = g;
         quiet.quiet = true;
         const auto t0 = std::chrono::steady_clock::now();
@@ -239,8 +223,8 @@ int sweep_merge_command(const GlobalOptions& g, const SweepOptions& o) {
   j["silo_commit"] = silo_commit();
   j["points"] = points;
   j["rows"] = ordered;
-  write_atomically(out / "sweep.json", j.dump(2) + "\n");
-  write_atomically(out / "sweep.csv", sweep_csv(ordered));
+  write_text_atomically((out / "sweep.json").string(), j.dump(2) + "\n");
+  write_text_atomically((out / "sweep.csv").string(), sweep_csv(ordered));
   if (!g.quiet)
     std::printf("silo sweep --merge: %zu tables, %zu of %zu runs (%zu completed) -> %s/sweep.json, .csv\n", tables.size(),
                 ordered.size(), expected, completed, out.string().c_str());

@@ -34,17 +34,7 @@ inline Result run_silo_raw(const std::string& command) {
   return r;
 }
 
-inline Result run_silo(const std::string& args) {
-  const std::string cmd = cache_env() + std::string(SILO_BINARY) + " " + args + " 2>&1";
-  Result r{-1, ""};
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  while (fgets(buf.data(), buf.size(), p)) r.output += buf.data();
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+inline Result run_silo(const std::string& args) { return run_silo_raw(cache_env() + std::string(SILO_BINARY) + " " + args); }
 
 // Starts the silo binary with these arguments in a child process (the tests' settle cache, output to
 // /dev/null) and returns its pid, for tests that signal a running silo.
