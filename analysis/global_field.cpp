@@ -6,7 +6,7 @@ namespace silo::analysis {
 
 GlobalField::GlobalField(std::size_t n_bins, const TrackerConfig& cfg)
     : n_bins_(n_bins),
-      block_bins_(std::max(2, cfg.stack_bins)),
+      block_bins_(std::max(2, cfg.mean_block_bins)),
       warmup_(cfg.warmup_samples),
       remove_block_mean_(cfg.remove_block_mean),
       anomaly_(n_bins, cfg.mean_time_constant_samples, cfg.scale_floor_fraction),

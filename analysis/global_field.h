@@ -8,7 +8,7 @@
 //   z = r / s  (s the robust running scale of r, anomaly.h),
 //   ω = 0 in the flowing zone b < −v_flow, widened and held (flow_mask.h), else 1,
 //   z_c = ω clamp(z, −8, 8),
-// and, with remove_block_mean, per block of stack_bins bins from the bottom the mean over its analysed bins
+// and, with remove_block_mean, per block of mean_block_bins bins from the bottom the mean over its analysed bins
 //   z_c,j ← z_c,j − ω_j Σ_{i ∈ block} z_c,i / Σ_{i ∈ block} ω_i,
 // which removes what moves the whole block at once (the packing ringing as a whole after the flow
 // stops or starts: an infinite apparent speed that every steep line of the slant stack picks up).

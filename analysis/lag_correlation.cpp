@@ -26,8 +26,9 @@ double refine(const std::vector<double>& r, int i) {
 }
 }  // namespace
 
-LagCorrelation::LagCorrelation(std::size_t n_bins, int groups, int max_lag) : max_lag_(std::max(4, max_lag)), n_bins_(n_bins) {
-  for (int d = 1; d <= 32 && d < static_cast<int>(n_bins); d *= 2) deltas_.push_back(d);
+LagCorrelation::LagCorrelation(std::size_t n_bins, int groups, int max_lag, int min_separation)
+    : max_lag_(std::max(4, max_lag)), n_bins_(n_bins) {
+  for (int d = std::max(1, min_separation); d <= 32 && d < static_cast<int>(n_bins); d *= 2) deltas_.push_back(d);
   groups = std::max(1, std::min<int>(groups, static_cast<int>(n_bins)));
   for (int g = 0; g < groups; ++g) {
     group_lo_.push_back(static_cast<int>(n_bins * g / groups));

@@ -1,6 +1,7 @@
 // Global speed estimator 2: the time lag of the cross-correlation between heights.
 //
-// For height separations Δ ∈ {1, 2, 4, 8, 16, 32} bins and lags ℓ ∈ [−2, L] samples it accumulates
+// For height separations Δ ∈ {1, 2, 4, 8, 16, 32} bins (from min_separation: {4, 8, 16, 32} for the flow
+// waves, whose neighbouring bins move together at zero lag) and lags ℓ ∈ [−2, L] samples it accumulates
 //   C_g(Δ, ℓ) = Σ_t Σ_{j ∈ group g} z(t, j) z(t + ℓ, j + Δ)      (and the number of products of two
 // analysed bins, Σ ω(t, j) ω(t + ℓ, j + Δ), where ω is the 0/1 flow mask and a masked z is 0),
 // column by column, for a few height groups g. A front rising at u bins per sample correlates bins Δ
@@ -23,8 +24,9 @@ namespace silo::analysis {
 // Incremental lag correlation over a ColumnRing.
 class LagCorrelation {
  public:
-  // n_bins heights split into `groups` groups; lags up to max_lag samples.
-  LagCorrelation(std::size_t n_bins, int groups, int max_lag);
+  // n_bins heights split into `groups` groups; lags up to max_lag samples; separations from
+  // min_separation bins, doubling up to 32.
+  LagCorrelation(std::size_t n_bins, int groups, int max_lag, int min_separation = 1);
   // Columns of history it reads back.
   std::size_t history_needed() const { return static_cast<std::size_t>(max_lag_) + 3; }
   // Accumulates the products that the newest column of ring completes; weight holds the 0/1 masks

@@ -56,6 +56,15 @@ TrackerConfig flow_wave_config(const WaveScales& s) {
   t.min_points = 20;
   t.min_span_bins = 30;
   t.min_speed_significance = 5;
+  // The traces a person reads (the dark bands, seconds long) persist over the whole column; inside
+  // them finer structure runs faster and fades within tens of bins. The lag ℓ(Δ) between heights
+  // shows it: on the paper scene at E = 1e5 about 1.4 samples per bin at Δ = 8–16 and 1.9 at Δ = 32
+  // (113 against 83 m/s), and at Δ = 1 a zero lag (neighbouring bins move together). So the slant
+  // stack's lines span 96 bins and the lag chain starts at 4 bins: with 48 and 1 the two estimators
+  // disagreed on 3 of 14 replicas (default scene and paper scene, 10 s), with these they agree on all
+  // (docs/analysis.md).
+  t.stack_bins = 96;
+  t.min_lag_separation_bins = 4;
   t.beam_frequency = true;
   return t;
 }

@@ -327,7 +327,7 @@ BeamFrequency BeamHistory::measure(double u, double dt_s) const {
   }
   const double f = median_of(f_acf);
   // The heights must repeat together: a wave train has one period up the column, speckle a random lag at
-  // each height. Their median absolute deviation must be within 20 % of f.
+  // each height. Their median absolute deviation must be within 30 % of f.
   std::vector<double> dev;
   for (double x : f_acf) dev.push_back(std::abs(x - f));
   if (f_acf.size() >= 2 && median_of(dev) > 0.3 * f) {

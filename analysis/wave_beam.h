@@ -27,7 +27,7 @@
 //     defined pairs at each lag; per height τ* = its first maximum after the first negative value that
 //     reaches 0.15, if that stands 2.5 standard errors of speckle out (Bartlett) and lies within T/2 (two
 //     periods); f = median 1/τ* over heights, once two of them have one and they agree (median
-//     absolute deviation ≤ 20 % of f: a train repeats together up the column, speckle at random lags),
+//     absolute deviation ≤ 30 % of f: a train repeats together up the column, speckle at random lags),
 //     σ_f from their scatter ⊕ one lag step.
 // The frequency is reported only when both resolve and agree (combine_frequencies). A periodogram needs ≥ 3 periods in the record to put its peak
 //     away from the red background; at E = 1e4–1e5 a 10 s drain holds 3–4 (f ≈ 0.35–0.4 Hz), so it

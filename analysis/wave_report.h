@@ -143,9 +143,11 @@ struct TrackerConfig {
   std::size_t max_fronts_listed = 200;     // WaveReport::fronts keeps the most significant (most detections) beyond this
   // Global estimators.
   int stack_bins = 48;                     // height extent of one slant-stack line (bins)
+  int mean_block_bins = 48;                // height of a block whose simultaneous mean remove_block_mean subtracts
   double min_bins_per_sample = 0.05;       // slowest speed searched by the global estimators
   double speed_grid_ratio = 1.02;          // ratio between neighbouring trial speeds
   int max_lag_samples = 128;               // longest lag of the cross-correlation
+  int min_lag_separation_bins = 1;         // smallest height separation the lag estimator correlates (then ×2 up to 32)
   int height_groups = 4;                   // height groups for the lag estimator's error
   int fft_size = 1024;                     // Welch segment length (samples) of the spectrum
   // What the global estimators read (global_field.h). The defaults read the tracker's own anomaly

@@ -39,7 +39,7 @@ WaveTracker::WaveTracker(std::vector<double> heights_m, TrackerConfig config)
   const std::size_t nb = heights_m_.size();
   stack_ = std::make_unique<SlantStack>(nb, cfg_.stack_bins, cfg_.min_bins_per_sample, cfg_.max_bins_per_sample,
                                         cfg_.speed_grid_ratio);
-  lag_ = std::make_unique<LagCorrelation>(nb, cfg_.height_groups, cfg_.max_lag_samples);
+  lag_ = std::make_unique<LagCorrelation>(nb, cfg_.height_groups, cfg_.max_lag_samples, cfg_.min_lag_separation_bins);
   spectrum_ = std::make_unique<WelchSpectrum>(nb, cfg_.fft_size);
   const std::size_t history =
       std::max({stack_->history_needed(), lag_->history_needed(), spectrum_->history_needed()}) + 1;

@@ -5,6 +5,7 @@ add_executable(silo_analysis_tests
   test_flow_mask.cpp
   test_run_wave_config.cpp
   test_wave_beam.cpp
+  test_estimator_scales.cpp
   test_fits.cpp
   test_packing.cpp
 )
