@@ -1,6 +1,7 @@
 # silo_render: headless drawing (OSMesa + VTK 9.1), PNG and MP4 sinks. See docs/render.md.
 find_package(VTK 9.1 REQUIRED COMPONENTS
-  CommonCore CommonDataModel RenderingCore RenderingOpenGL2 RenderingFreeType InteractionStyle)
+  CommonCore CommonDataModel RenderingCore RenderingOpenGL2 RenderingFreeType InteractionStyle
+  ChartsCore RenderingContext2D RenderingContextOpenGL2)
 find_package(PNG REQUIRED)
 # libOSMesa only: never OpenGL::GL / libGL / libOpenGL (glvnd) ahead of it (STACK.md finding 2).
 find_library(SILO_OSMESA_LIBRARY NAMES OSMesa REQUIRED)
@@ -20,7 +21,8 @@ add_library(silo_render STATIC
   png_io.cpp
   mp4_writer.cpp
   run_sink.cpp
-  scatter_plot.cpp)
+  scatter_plot.cpp
+  chart_png.cpp)
 target_include_directories(silo_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_include_directories(silo_render PRIVATE ${SILO_OSMESA_INCLUDE_DIR})
 # Order matters: libOSMesa first so the executable's DT_NEEDED lists it before VTK's glvnd libraries,
@@ -28,14 +30,14 @@ target_include_directories(silo_render PRIVATE ${SILO_OSMESA_INCLUDE_DIR})
 target_link_libraries(silo_render PUBLIC
   ${SILO_OSMESA_LIBRARY}
   VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType
-  VTK::InteractionStyle
+  VTK::InteractionStyle VTK::ChartsCore VTK::RenderingContext2D VTK::RenderingContextOpenGL2
   PNG::PNG ${CMAKE_DL_LIBS} Threads::Threads)
 # The shim's interposed symbols must be visible to libGLEW / VTK from the executable.
 target_link_options(silo_render INTERFACE
   "LINKER:--export-dynamic-symbol=glXGetProcAddressARB"
   "LINKER:--export-dynamic-symbol=glewInit")
 vtk_module_autoinit(TARGETS silo_render MODULES
-  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
+  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingContextOpenGL2)
 
 # Timing / preview tool: draws a synthetic 30,000-particle frame at 1080p, reports draw and encode times.
 add_executable(silo_render_demo demo/render_demo.cpp)

@@ -11,7 +11,8 @@ add_executable(silo_render_tests
   test_pixels.cpp
   test_baselines.cpp
   test_sinks.cpp
-  test_from_analysis.cpp)
+  test_from_analysis.cpp
+  test_chart_png.cpp)
 target_link_libraries(silo_render_tests PRIVATE silo_render GTest::gtest)
 target_compile_definitions(silo_render_tests PRIVATE
   SILO_RENDER_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/baselines"
