@@ -25,6 +25,8 @@ add_library(silo_app STATIC
   sweep/cmd_sweep.cpp
   sweep/sweep_spec.cpp
   sweep/sweep_table.cpp
+  sweep/sweep_fits.cpp
+  sweep/sweep_figures.cpp
   accuracy/accuracy_drain.cpp
   accuracy/accuracy_metrics.cpp
   accuracy/accuracy_plot.cpp

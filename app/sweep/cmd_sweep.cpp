@@ -20,6 +20,7 @@
 #include "app/output_dir.h"
 #include "app/pipeline/signals.h"
 #include "app/scene_file.h"
+#include "app/sweep/sweep_figures.h"
 #include "app/sweep/sweep_spec.h"
 #include "app/sweep/sweep_table.h"
 #include "app/version.h"
@@ -47,6 +48,18 @@ std::pair<int, int> shard_of(const SweepOptions& o) {
     if (n >= 1 && i >= 1 && i <= n) return {i, n};
   }
   return {1, 1};
+}
+
+// The figures and sweep.md beside a whole sweep's table; a line per figure that could not be drawn.
+void figures_and_report(const GlobalOptions& g, const nlohmann::json& table, const fs::path& out) {
+  try {
+    const SweepFigureFiles f = write_sweep_figures(table, out);
+    if (g.quiet) return;
+    std::fprintf(stderr, "sweep: %zu figures in %s, report %s\n", f.figures.size(), (out / "figures").string().c_str(), f.report.c_str());
+    for (const std::string& s : f.skipped) std::fprintf(stderr, "sweep: figure not drawn: %s\n", s.c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sweep: figures and report not written: %s\n", e.what());
+  }
 }
 
 nlohmann::json read_summary(const fs::path& p) {
@@ -100,6 +113,7 @@ int sweep_command(const GlobalOptions& g, const SweepOptions& o) {
     j["rows"] = rows;
     write_text_atomically((out / (stem + ".json")).string(), j.dump(2) + "\n");
     write_text_atomically((out / (stem + ".csv")).string(), sweep_csv(rows));
+    return j;
   };
 
   pipeline::install_stop_handlers();
@@ -154,7 +168,9 @@ int sweep_command(const GlobalOptions& g, const SweepOptions& o) {
   }
   pipeline::uninstall_stop_handlers();
   const std::string status = interrupted ? "interrupted" : (failed ? "completed with failures" : "completed");
-  write_tables(status);
+  const nlohmann::json table = write_tables(status);
+  // A shard's table is a share of the grid: its figures come with --merge.
+  if (shard_n == 1) figures_and_report(g, table, out);
   if (!g.quiet)
     std::printf("silo sweep %s: %d of %d runs in this %s (%d run now, %d failed), %s -> %s/%s.json, .csv\n",
                 spec.name.c_str(), runs_done, runs_total, shard_n > 1 ? "shard" : "sweep", runs_fresh, failed,
@@ -225,6 +241,7 @@ int sweep_merge_command(const GlobalOptions& g, const SweepOptions& o) {
   j["rows"] = ordered;
   write_text_atomically((out / "sweep.json").string(), j.dump(2) + "\n");
   write_text_atomically((out / "sweep.csv").string(), sweep_csv(ordered));
+  figures_and_report(g, j, out);
   if (!g.quiet)
     std::printf("silo sweep --merge: %zu tables, %zu of %zu runs (%zu completed) -> %s/sweep.json, .csv\n", tables.size(),
                 ordered.size(), expected, completed, out.string().c_str());

@@ -68,6 +68,10 @@ if(TARGET silo_app)
   add_executable(test_app_accuracy accuracy_test.cpp)
   target_link_libraries(test_app_accuracy PRIVATE silo_app GTest::gtest_main)
   gtest_discover_tests(test_app_accuracy PROPERTIES LABELS app DISCOVERY_TIMEOUT 30)
+  # The sweep's fits, claims and figures on synthetic tables (app/sweep/sweep_fits.h).
+  add_executable(test_app_sweep_fits sweep_fits_test.cpp)
+  target_link_libraries(test_app_sweep_fits PRIVATE silo_app GTest::gtest_main)
+  gtest_discover_tests(test_app_sweep_fits PROPERTIES LABELS app ENVIRONMENT "DISPLAY=" DISCOVERY_TIMEOUT 30)
   # The replica statistics (app/replicas.h) on hand-computed numbers.
   add_executable(test_app_replicas replicas_stats_test.cpp)
   target_link_libraries(test_app_replicas PRIVATE silo_app GTest::gtest_main)

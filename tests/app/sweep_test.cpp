@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <set>
 
 #include "app/sweep/sweep_spec.h"
@@ -109,6 +110,16 @@ TEST(SweepCli, TableResumeAndShards) {
   // Stronger gravity drains faster (mean over the replicas).
   EXPECT_GT(t["points"][1]["means"]["discharge_rate_per_s"]["mean"].get<double>(),
             t["points"][0]["means"]["discharge_rate_per_s"]["mean"].get<double>());
+  // The figures and the report beside the table (app/sweep/sweep_figures.h): the phase space and the
+  // discharge against G can always be drawn; the report names each claim.
+  EXPECT_TRUE(fs::exists(out + "/figures/phase_space.png"));
+  EXPECT_TRUE(fs::exists(out + "/figures/discharge_vs_G.png"));
+  {
+    std::ifstream md(out + "/sweep.md");
+    std::stringstream text;
+    text << md.rdbuf();
+    EXPECT_NE(text.str().find("| discharge W ∝ √G (Beverloo) |"), std::string::npos) << text.str();
+  }
   std::ifstream c(out + "/sweep.csv");
   std::string header;
   std::getline(c, header);
@@ -131,6 +142,7 @@ TEST(SweepCli, TableResumeAndShards) {
       EXPECT_EQ(row["state_hash"], s["state_hash"]);
       EXPECT_EQ(row["discharge_rate_per_s"], s["discharge_rate_per_s"]);
     }
+  EXPECT_FALSE(fs::exists(sh + "/sweep.md"));  // a shard's share has no figures; --merge draws them
   EXPECT_NE(run_silo("sweep " + f + " --shard 3/2").code, 0);
   // Inside a SLURM array (task 1 of 0–1, as bench/slurm/sweep.sbatch runs it) the shard is 2/2.
   {
@@ -148,6 +160,7 @@ TEST(SweepCli, TableResumeAndShards) {
   const Result m = run_silo("sweep --merge " + sh + " --out " + merged);
   ASSERT_EQ(m.code, 0) << m.output;
   const nlohmann::json mt = read_json(merged + "/sweep.json");
+  EXPECT_TRUE(fs::exists(merged + "/sweep.md"));
   EXPECT_EQ(mt["status"], "completed");
   ASSERT_EQ(mt["rows"].size(), 4u);
   for (std::size_t k = 0; k < 4; ++k) {
