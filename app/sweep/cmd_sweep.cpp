@@ -14,6 +14,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 #include "app/commands.h"
 #include "app/progress.h"
@@ -31,7 +32,20 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The shard from --shard I/N, else from a SLURM array task, else 1/1.
+// The rank and size of an MPI launch, read from the launcher's environment (Open MPI's
+// OMPI_COMM_WORLD_*, MPICH/Hydra's PMI_*): {0, 1} outside one. silo does not link MPI: rank r runs
+// the share r + 1 of N like --shard, and rank 0 then waits for the other ranks' tables in the shared
+// output folder and merges them, so the same binary runs with or without mpirun.
+std::pair<int, int> mpi_rank_size() {
+  for (const auto& [rank, size] : {std::pair{"OMPI_COMM_WORLD_RANK", "OMPI_COMM_WORLD_SIZE"}, std::pair{"PMI_RANK", "PMI_SIZE"}}) {
+    const char* r = std::getenv(rank);
+    const char* n = std::getenv(size);
+    if (r && n && std::atoi(n) >= 1 && std::atoi(r) >= 0 && std::atoi(r) < std::atoi(n)) return {std::atoi(r), std::atoi(n)};
+  }
+  return {0, 1};
+}
+
+// The shard from --shard I/N, else from a SLURM array task, else from an MPI launch, else 1/1.
 std::pair<int, int> shard_of(const SweepOptions& o) {
   if (!o.shard.empty()) {
     int i = 0, n = 0;
@@ -47,6 +61,8 @@ std::pair<int, int> shard_of(const SweepOptions& o) {
     const int n = std::atoi(count), i = std::atoi(id) - (min ? std::atoi(min) : 0) + 1;
     if (n >= 1 && i >= 1 && i <= n) return {i, n};
   }
+  const auto [rank, size] = mpi_rank_size();
+  if (size > 1) return {rank + 1, size};
   return {1, 1};
 }
 
@@ -59,6 +75,34 @@ void figures_and_report(const GlobalOptions& g, const nlohmann::json& table, con
     for (const std::string& s : f.skipped) std::fprintf(stderr, "sweep: figure not drawn: %s\n", s.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sweep: figures and report not written: %s\n", e.what());
+  }
+}
+
+nlohmann::json read_summary(const fs::path& p);
+
+// Rank 0 of an MPI launch: waits until every other rank's table in out is final (written since
+// `since`, status no longer "running"), saying so once a minute. mpirun ends the job if a rank dies.
+void wait_for_ranks(const GlobalOptions& g, const fs::path& out, int size, fs::file_time_type since) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto last_said = t0;
+  for (;;) {
+    int ready = 1;  // this rank's own
+    for (int k = 2; k <= size; ++k) {
+      const fs::path p = out / ("sweep.shard-" + std::to_string(k) + "-of-" + std::to_string(size) + ".json");
+      std::error_code ec;
+      if (!fs::exists(p, ec) || fs::last_write_time(p, ec) < since) continue;
+      const nlohmann::json t = read_summary(p);
+      if (t.is_object() && t.value("status", "running") != "running") ++ready;
+    }
+    if (ready == size) return;
+    if (pipeline::stop_requested()) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (!g.quiet && now - last_said > std::chrono::seconds(60)) {
+      std::fprintf(stderr, "sweep: rank 0 waits for %d of %d ranks' tables (%s)\n", size - ready, size,
+                   format_duration(std::chrono::duration<double>(now - t0).count()).c_str());
+      last_said = now;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
   }
 }
 
@@ -81,6 +125,10 @@ int sweep_command(const GlobalOptions& g, const SweepOptions& o) {
   const std::vector<SweepPoint> mine = shard_points(all, shard_i, shard_n);
   const fs::path out = o.out.empty() ? fs::path("runs") / ("sweep-" + spec.name) : fs::path(o.out);
   fs::create_directories(out / "points");
+  const auto [mpi_rank, mpi_size] = mpi_rank_size();
+  const bool mpi_launch = o.shard.empty() && !std::getenv("SLURM_ARRAY_TASK_ID") && mpi_size > 1;
+  // Shard tables older than this are an earlier sweep's (rank 0 waits for this launch's).
+  const fs::file_time_type started = fs::file_time_type::clock::now() - std::chrono::seconds(2);
   const std::uint64_t seed0 = load_scene(spec.scene, spec.sets).sim.seed;
   const std::string stem = shard_n == 1 ? "sweep" : "sweep.shard-" + std::to_string(shard_i) + "-of-" + std::to_string(shard_n);
   auto say = [&](const std::string& line) {
@@ -176,6 +224,16 @@ int sweep_command(const GlobalOptions& g, const SweepOptions& o) {
                 spec.name.c_str(), runs_done, runs_total, shard_n > 1 ? "shard" : "sweep", runs_fresh, failed,
                 status.c_str(), out.string().c_str(), stem.c_str());
   if (interrupted) return exit_code_for_stop(pipeline::stop_signal());
+  if (mpi_launch && mpi_rank == 0) {
+    // Rank 0 merges the ranks' tables into sweep.json and draws the figures.
+    wait_for_ranks(g, out, mpi_size, started);
+    if (pipeline::stop_requested()) return exit_code_for_stop(pipeline::stop_signal());
+    SweepOptions m;
+    m.merge = {out.string()};
+    m.out = out.string();
+    const int rc = sweep_merge_command(g, m);
+    return failed ? 3 : rc;
+  }
   return failed ? 3 : 0;
 }
 

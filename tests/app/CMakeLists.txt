@@ -51,6 +51,11 @@ if(TARGET silo)
   target_compile_definitions(test_app_cli PRIVATE SILO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SILO_BINARY="$<TARGET_FILE:silo>"
     SILO_RENDER_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/baselines" SILO_RENDER_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
   add_dependencies(test_app_cli silo)
+  # mpirun (Open MPI, openmpi-bin) for the sweep's MPI launch test.
+  find_program(SILO_MPIRUN_PROGRAM mpirun)
+  if(SILO_MPIRUN_PROGRAM)
+    target_compile_definitions(test_app_cli PRIVATE SILO_MPIRUN="${SILO_MPIRUN_PROGRAM}")
+  endif()
   gtest_discover_tests(test_app_cli PROPERTIES LABELS app ENVIRONMENT "OMP_WAIT_POLICY=passive;DISPLAY=" DISCOVERY_TIMEOUT 30)
 endif()
 

@@ -181,4 +181,29 @@ TEST(SweepCli, TableResumeAndShards) {
   EXPECT_EQ(read_json(dir + "/half-out/sweep.json")["status"], "incomplete");
 }
 
+#ifdef SILO_MPIRUN
+TEST(SweepCli, MpirunRanksAreShardsAndRankZeroMerges) {
+  // mpirun -np 2 silo sweep: rank r runs the share r + 1 of 2 (silo reads the rank from Open MPI's
+  // environment), rank 0 waits for rank 1's table, merges and draws; the table equals the serial one
+  // bit for bit (state hashes and numbers).
+  const std::string dir = fresh_dir("sweep-mpi");
+  const std::string f = write_file(dir, "tiny_sweep.toml", "[sweep]\nname = \"tiny\"\nscene = \"" + tiny() +
+                                                               "\"\nreplicas = 2\ndrain_time_s = 2.0\n[[axis]]\nkey = \"G\"\nvalues = [1, 2]\n");
+  ASSERT_EQ(run_silo("sweep " + f + " --quiet --out " + dir + "/serial").code, 0);
+  const Result r = run_silo_raw(cache_env() + std::string(SILO_MPIRUN) + " --allow-run-as-root --oversubscribe -np 2 " +
+                                std::string(SILO_BINARY) + " sweep " + f + " --out " + dir + "/mpi");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("sweep.shard-1-of-2.json"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("sweep.shard-2-of-2.json"), std::string::npos) << r.output;
+  const nlohmann::json serial = read_json(dir + "/serial/sweep.json"), mpi = read_json(dir + "/mpi/sweep.json");
+  EXPECT_EQ(mpi["status"], "completed");
+  ASSERT_EQ(mpi["rows"].size(), serial["rows"].size());
+  for (std::size_t k = 0; k < serial["rows"].size(); ++k)
+    for (const char* col : {"label", "replica", "seed", "state_hash", "discharge_rate_per_s", "wave_speed_m_per_s", "bulk_volume_fraction"})
+      EXPECT_EQ(mpi["rows"][k][col], serial["rows"][k][col]) << k << " " << col;
+  EXPECT_TRUE(fs::exists(dir + "/mpi/sweep.md"));
+  EXPECT_TRUE(fs::exists(dir + "/mpi/figures/phase_space.png"));
+}
+#endif
+
 }  // namespace
