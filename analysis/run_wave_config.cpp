@@ -1,11 +1,22 @@
 #include "analysis/run_wave_config.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace silo::analysis {
 
 namespace {
 // What every real-run configuration shares: the speed and causality limits, the noise floor, the
 // detrended field (vy minus the centred running median of ±16 samples, bins flowing faster than
 // 5 % of v_G telling the two regions apart) and the fronts found in that same field.
+// Windows in samples at the reference interval (WaveScales), kept at their length in seconds for a
+// field sampled otherwise: at the paper scene's E = 1e7 the reference is 0.6 ms and the ±16-sample
+// detrend ±9.6 ms; a LAMMPS record of the same drain at 1, 2 and 4 ms gave flow-wave speeds of 471,
+// 430 and 363 m/s with ±16 samples each, and 471, 470 and 462 m/s with ±16, 8 and 4.
+int samples(const WaveScales& s, double at_reference, int at_least) {
+  return std::max(at_least, static_cast<int>(std::lround(at_reference * s.samples_per_reference())));
+}
+
 TrackerConfig common(const WaveScales& s) {
   TrackerConfig t;
   t.expected_speed_m_per_s = s.c0_m_per_s;
@@ -14,7 +25,9 @@ TrackerConfig common(const WaveScales& s) {
   t.causal_origin_height_m = s.outlet_width_m;
   t.causal_origin_time_s = s.opening_time_s;
   t.min_amplitude_m_per_s = 1e-4 * s.grain_speed_m_per_s;
-  t.detrend_half_window_samples = 16;
+  t.detrend_half_window_samples = samples(s, 16, 3);
+  t.mean_time_constant_samples = samples(s, 100, 16);
+  t.max_lag_samples = std::min(1024, samples(s, 128, 32));
   t.flow_mask_speed_m_per_s = 0.05 * s.grain_speed_m_per_s;
   t.remove_block_mean = true;
   t.track_global_field = true;
@@ -35,7 +48,7 @@ TrackerConfig static_front_config(const WaveScales& s) {
   t.region = FieldRegion::Static;
   t.min_front_speed_m_per_s = 0.1 * s.c0_m_per_s;  // slower: the flowing zone's rising edge, not a front
   t.flow_mask_margin_bins = 4;
-  t.flow_mask_hold_samples = 32;
+  t.flow_mask_hold_samples = samples(s, 32, 4);
   t.min_span_bins = 8;  // a front followed over fewer than 8 bins is a fragment (e.g. a fast front leaving the column's top)
   return t;
 }

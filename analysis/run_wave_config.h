@@ -24,6 +24,16 @@ struct WaveScales {
   double grain_speed_m_per_s = kNaN;   // v_G = sqrt(2 G d)
   double outlet_width_m = kNaN;        // D: the source region of the outlet's disturbances
   double opening_time_s = 0;           // when the plug was removed (t = 0 in silo's own fields)
+  // The field's sample interval and the interval the windows below are stated for: silo's own rule
+  // (recommended_sample_interval_s: a front at c0 advances 2 bins per sample). The filters' windows
+  // are times, so a field sampled at another interval gets windows of as many samples as keep their
+  // length in seconds (NaN: the field is sampled at the reference).
+  double sample_interval_s = kNaN;
+  double reference_interval_s = kNaN;
+  // reference / sample interval (1 when either is unknown).
+  double samples_per_reference() const {
+    return sample_interval_s > 0 && reference_interval_s > 0 ? reference_interval_s / sample_interval_s : 1.0;
+  }
 };
 
 // The scales of a scene.

@@ -7,6 +7,7 @@
 // (and the output says so).
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -111,8 +112,13 @@ FileAnalysis analyze_file(const AnalyzeOptions& o) {
   // of wave, as silo run measures them (the flow waves "waves" and the static front "waves_static").
   a.scene = analysis_scene(reader, o, a.notes);
   const Scene& scene = a.scene;
-  a.waves = analysis::analyze_spacetime(field, flow_wave_config(scene));
-  a.waves_static = analysis::analyze_spacetime(field, static_front_config(scene));
+  // The filters' windows keep their length in seconds at the file's own sample interval.
+  std::vector<double> steps;
+  for (std::size_t k = 1; k < field.time_s.size() && steps.size() < 4096; ++k) steps.push_back(field.time_s[k] - field.time_s[k - 1]);
+  std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
+  const double interval = steps.empty() ? analysis::kNaN : steps[steps.size() / 2];
+  a.waves = analysis::analyze_spacetime(field, flow_wave_config(scene, 0, interval));
+  a.waves_static = analysis::analyze_spacetime(field, static_front_config(scene, 0, interval));
   nlohmann::json& j = a.json;
   j["file"] = file;
   j["spacetime"] = {{"columns", field.n_times()}, {"heights", field.n_heights()}};

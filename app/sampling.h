@@ -25,16 +25,20 @@ inline int sample_every_steps(const Scene& s) {
 // and the opening front with the static-packing traces above the flowing zone.
 // opening_time_s: when the plug was removed, on the run's clock (0 for `silo run`, whose clock starts
 // at the opening; the GUI's clock runs from the settled packing).
-inline analysis::WaveScales wave_scales(const Scene& s, double opening_time_s = 0) {
+// sample_interval_s: the field's (NaN: the scene's own, sample_every_steps · dt); the windows are
+// stated at silo's rule interval for the scene's c0 (analysis/run_wave_config.h).
+inline analysis::WaveScales wave_scales(const Scene& s, double opening_time_s = 0, double sample_interval_s = analysis::kNaN) {
   analysis::WaveScales w = analysis::wave_scales(analysis::derived(s.sim), s.sim.outlet_width_m);
   w.opening_time_s = opening_time_s;
+  w.sample_interval_s = sample_interval_s > 0 ? sample_interval_s : sample_every_steps(s) * s.sim.dt_s;
+  w.reference_interval_s = analysis::recommended_sample_interval_s(w.c0_m_per_s, s.output.bin_height_m, s.sim.dt_s);
   return w;
 }
-inline analysis::TrackerConfig flow_wave_config(const Scene& s, double opening_time_s = 0) {
-  return analysis::flow_wave_config(wave_scales(s, opening_time_s));
+inline analysis::TrackerConfig flow_wave_config(const Scene& s, double opening_time_s = 0, double sample_interval_s = analysis::kNaN) {
+  return analysis::flow_wave_config(wave_scales(s, opening_time_s, sample_interval_s));
 }
-inline analysis::TrackerConfig static_front_config(const Scene& s, double opening_time_s = 0) {
-  return analysis::static_front_config(wave_scales(s, opening_time_s));
+inline analysis::TrackerConfig static_front_config(const Scene& s, double opening_time_s = 0, double sample_interval_s = analysis::kNaN) {
+  return analysis::static_front_config(wave_scales(s, opening_time_s, sample_interval_s));
 }
 // The run's headline waves (the GUI's tracker, silo accuracy): the flow waves.
 inline analysis::TrackerConfig tracker_config(const Scene& s) { return flow_wave_config(s); }

@@ -89,15 +89,18 @@ TEST(LammpsSpacetime, NoFrontThatCannotExist) {
 }
 
 namespace {
-// The flow waves of a LAMMPS record: both estimators resolve and agree, c < c0, the speed inside the
+// The flow waves of a LAMMPS record: both speed estimators resolve and agree, c < c0, the speed inside the
 // range read off the picture, and no impossible front of either kind.
-void expect_flow_speed_read_by_eye(const std::string& file, double e_pa, double lo, double hi) {
+// Returns the flow-wave report.
+nlohmann::json expect_flow_speed_read_by_eye(const std::string& file, double e_pa, double lo, double hi) {
   const Result r = run_silo("analyze " + file + " --json --E " + std::to_string(e_pa) + " --G 1 --diameter-m 1 --D 15");
-  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.code, 0) << r.output;
+  if (r.output.find('{') == std::string::npos) return nullptr;
   const nlohmann::json j = nlohmann::json::parse(r.output.substr(r.output.find('{')));
   const nlohmann::json& w = j["waves"];
   const double c0 = std::sqrt(e_pa);
-  ASSERT_TRUE(w["speed_resolved"].get<bool>()) << w.dump(2);
+  EXPECT_TRUE(w["speed_resolved"].get<bool>()) << w.dump(2);
+  if (!w["speed_resolved"].get<bool>()) return w;
   EXPECT_TRUE(w["estimators_agree"].get<bool>());
   const double c = w["speed_m_per_s"].get<double>();
   EXPECT_GT(c, lo) << w.dump(2);
@@ -105,25 +108,38 @@ void expect_flow_speed_read_by_eye(const std::string& file, double e_pa, double 
   EXPECT_LT(c, c0);
   expect_only_possible_fronts(w, c0, 15.0);
   expect_only_possible_fronts(j["waves_static"], c0, 15.0);
+  return w;
 }
 }  // namespace
 
 TEST(LammpsSpacetime, SoftPaperSceneFlowWavesBetweenTheZoneEdgeAndC0) {
-  // E = 1e4, 3 s, every 10th sample (10 ms; at 1 ms the ±16-sample detrend is 30 times shorter than on
-  // silo's own 20 ms sampling and the slant stack finds no peak). Read by eye on the zoomed anomaly
+  // E = 1e4, 3 s, every 10th sample (10 ms; the filters' windows keep their length in seconds at any
+  // interval, run_wave_config.cpp; at the full 1 ms the slant stack (61 m/s) and the lag (36 m/s)
+  // disagree on this short record, and the speed is refused). Read by eye on the zoomed anomaly
   // (0–60 m): the clearest feature is a chain of blue patches from (0.3 s, 6 m) to (1.35 s, 40 m),
   // 32 m/s: the flowing zone's rising edge, which the flow region leaves out by design; inside the zone
-  // below it the red and blue streaks are too short to read a slope from. The estimators (58 and 56 m/s)
+  // below it the red and blue streaks are too short to read a slope from. The estimators (41 and 35 m/s)
   // agree; the test asks for a flow-wave speed between the edge's and c0: 35–100 m/s. (This is the
   // weakest of the three records: no speed here is confirmed by eye.)
   expect_flow_speed_read_by_eye(std::string(SILO_SOURCE_DIR) + "/tests/data/lammps/paper_E1e4_G1_D15.h5", 1e4, 35, 100);
 }
 
-TEST(LammpsSpacetime, StiffPaperSceneFlowWavesAtTheSpeedSeen) {
-  // E = 1e7, 3 s, every 2nd sample (2 ms). On the zoomed anomaly the traces rise at ~430–500 m/s in
-  // the lower column (parallel to 424 m/s guides between 50 and 150 m) and steepen above, e.g. from
-  // (1.62 s, 150 m) to (1.97 s, 400 m), 714 m/s, and (2.45 s, 150 m) to (2.85 s, 380 m), 575 m/s. The
-  // estimators weigh the flowing lower column: 423 and 428 m/s. The test allows 350–750 m/s (silo's own
-  // paper-scene replicas at 10 s: 490 ± 23 m/s).
-  expect_flow_speed_read_by_eye(std::string(SILO_SOURCE_DIR) + "/tests/data/lammps/paper_E1e7_G1_D15.h5", 1e7, 350, 750);
+TEST(LammpsSpacetime, StiffPaperSceneFlowWavesAtTheSpeedAndFrequencySeen) {
+  // E = 1e7, 10 s of drain recorded by LAMMPS at 1 ms, kept every 2nd sample (2 ms) as half floats
+  // (bench/lammps/crop_h5.py --every 2 --float16; 2.6 MB). By eye on raw vy the dark bands cross the
+  // whole column in about 0.8 s (e.g. from (2.7 s, 0) to (3.5 s, 420 m), 525 m/s), bending: steeper
+  // low in the column than near the top. The minima of vy at fixed heights (smoothed 50 ms) come every
+  // 0.94 s at 100 m, 1.04 s at 200 m and 1.14 s at 300 m. The estimators: c 507 ± 20 m/s (slant stack
+  // 510, lag 480), f 0.98 ± 0.10 Hz (passages 1.00, autocorrelation 0.95); silo's own paper-scene
+  // replicas at 10 s give 496 ± 25 m/s and 1.17 ± 0.12 Hz. The test asks both estimators of each to
+  // resolve and agree, c in 400–650 m/s and f in 0.7–1.5 Hz.
+  const std::string file = std::string(SILO_SOURCE_DIR) + "/tests/data/lammps/paper_E1e7_G1_D15.h5";
+  const nlohmann::json w = expect_flow_speed_read_by_eye(file, 1e7, 400, 650);
+  ASSERT_TRUE(w.is_object());
+  ASSERT_TRUE(w["frequency_resolved"].get<bool>()) << w.dump(2);
+  const double f = w["frequency_hz"].get<double>();
+  EXPECT_GT(f, 0.7) << w.dump(2);
+  EXPECT_LT(f, 1.5) << w.dump(2);
+  EXPECT_TRUE(w["passage_frequency_resolved"].get<bool>());
+  EXPECT_TRUE(w["spectral_frequency_resolved"].get<bool>());
 }
