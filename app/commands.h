@@ -56,6 +56,8 @@ struct SweepOptions {
   std::string out;                     // --out DIR (default runs/sweep-NAME)
   std::string shard;                   // --shard I/N ("" = all, or the SLURM array task)
   std::vector<std::string> merge;      // --merge DIR...: assemble the tables of shards run anywhere
+  int jobs = 1;                        // --jobs J: J shards at once on this machine, then merged
+  int threads = 0;                     // --threads N: simulation threads per run (0 = the scene's; cores / J with --jobs)
 };
 
 int run_command(const GlobalOptions& g, const RunOptions& o);

@@ -109,6 +109,10 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("--out", sweep.out, "output folder (default runs/sweep-NAME): points/LABEL/replica_K/, sweep.json, sweep.csv");
   sweep_cmd->add_option("--shard", sweep.shard, "run the share I of N (1 <= I <= N) of the points; default: all, or the SLURM array task");
   sweep_cmd->add_option("--merge", sweep.merge, "assemble the tables (sweep.json, sweep.shard-I-of-N.json) in these folders into --out (default the first)");
+  sweep_cmd->add_option("--jobs", sweep.jobs, "run J shards at once on this machine (processes), then merge them (default 1)")
+      ->check(kPositive);
+  sweep_cmd->add_option("--threads", sweep.threads, "simulation threads per run (default: the scene's; cores / J with --jobs J)")
+      ->check(kNonNegative);
   sweep_cmd->add_flag("-q,--quiet", g.quiet, "no progress output");
 
   std::string gui_scene;

@@ -5,6 +5,10 @@
 // of different points share settled packings through the cache (app/packing_cache.h). Inside a SLURM
 // job array the shard comes from SLURM_ARRAY_TASK_ID, SLURM_ARRAY_TASK_MIN and SLURM_ARRAY_TASK_COUNT.
 #include <nlohmann/json.hpp>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
@@ -106,6 +110,62 @@ void wait_for_ranks(const GlobalOptions& g, const fs::path& out, int size, fs::f
   }
 }
 
+// --jobs J: J child processes of this binary, each `sweep FILE --out DIR --shard k/J --threads T`,
+// waited for (SIGINT or SIGTERM here is passed on to them), then merged as --merge DIR. The shards'
+// runs are the serial sweep's (the thread count changes no bit), so the table is the same.
+int sweep_jobs(const GlobalOptions& g, const SweepOptions& o, const fs::path& out) {
+  const int jobs = o.jobs;
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = o.threads > 0 ? o.threads : std::max(1, cores / jobs);
+  if (!g.quiet)
+    std::fprintf(stderr, "sweep: %d jobs of %d thread%s each (%d cores) -> %s\n", jobs, threads, threads == 1 ? "" : "s", cores,
+                 out.string().c_str());
+  std::vector<pid_t> children;
+  for (int k = 1; k <= jobs; ++k) {
+    std::vector<std::string> args = {"silo", "sweep", o.file, "--out", out.string(), "--shard",
+                                     std::to_string(k) + "/" + std::to_string(jobs), "--threads", std::to_string(threads)};
+    if (g.quiet) args.push_back("--quiet");
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    pid_t pid = 0;
+    if (posix_spawn(&pid, "/proc/self/exe", nullptr, nullptr, argv.data(), environ) != 0) {
+      for (pid_t c : children) kill(c, SIGTERM);
+      throw std::runtime_error("--jobs: could not start a sweep process (posix_spawn failed)");
+    }
+    children.push_back(pid);
+  }
+  pipeline::install_stop_handlers();
+  int failed = 0, stopped = 0;
+  bool passed_on = false;
+  std::size_t running = children.size();
+  while (running > 0) {
+    if (pipeline::stop_requested() && !passed_on) {
+      for (pid_t c : children)
+        if (c > 0) kill(c, SIGTERM);
+      passed_on = true;
+    }
+    for (pid_t& c : children) {
+      if (c <= 0) continue;
+      int status = 0;
+      if (waitpid(c, &status, WNOHANG) != c) continue;
+      c = 0;
+      --running;
+      const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+      if (code == 130 || code == 143) ++stopped;
+      else if (code != 0) ++failed;
+    }
+    if (running > 0) std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  pipeline::uninstall_stop_handlers();
+  if (stopped > 0 || pipeline::stop_requested()) return exit_code_for_stop(pipeline::stop_signal());
+  SweepOptions m;
+  m.merge = {out.string()};
+  m.out = out.string();
+  const int rc = sweep_merge_command(g, m);
+  return failed > 0 ? 3 : rc;
+}
+
 nlohmann::json read_summary(const fs::path& p) {
   std::ifstream f(p);
   if (!f) return nullptr;
@@ -125,6 +185,11 @@ int sweep_command(const GlobalOptions& g, const SweepOptions& o) {
   const std::vector<SweepPoint> mine = shard_points(all, shard_i, shard_n);
   const fs::path out = o.out.empty() ? fs::path("runs") / ("sweep-" + spec.name) : fs::path(o.out);
   fs::create_directories(out / "points");
+  if (o.jobs > 1) {
+    if (!o.shard.empty() || std::getenv("SLURM_ARRAY_TASK_ID") || mpi_rank_size().second > 1)
+      throw std::runtime_error("--jobs runs shards of its own: not with --shard, a SLURM array task or mpirun");
+    return sweep_jobs(g, o, out);
+  }
   const auto [mpi_rank, mpi_size] = mpi_rank_size();
   const bool mpi_launch = o.shard.empty() && !std::getenv("SLURM_ARRAY_TASK_ID") && mpi_size > 1;
   // Shard tables older than this are an earlier sweep's (rank 0 waits for this launch's).
@@ -178,6 +243,7 @@ int sweep_command(const GlobalOptions& g, const SweepOptions& o) {
         r.sets = spec.sets;
         for (const std::string& x : p.sets()) r.sets.push_back(x);
         r.sets.push_back("protocol.seed=" + std::to_string(seed));
+        if (o.threads > 0) r.sets.push_back("run.threads=" + std::to_string(o.threads));
         if (spec.drain_time_s > 0) r.sets.push_back("protocol.drain_time_s=" + std::to_string(spec.drain_time_s));
         r.out = dir.string();
         r.no_render = !spec.render;

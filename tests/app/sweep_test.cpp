@@ -181,6 +181,28 @@ TEST(SweepCli, TableResumeAndShards) {
   EXPECT_EQ(read_json(dir + "/half-out/sweep.json")["status"], "incomplete");
 }
 
+TEST(SweepCli, JobsRunShardsAtOnceAndMergeToTheSerialTable) {
+  // --jobs 2: two shard processes of one thread each, then merged: the serial table bit for bit, and the
+  // figures; refused together with --shard.
+  const std::string dir = fresh_dir("sweep-jobs");
+  const std::string f = write_file(dir, "tiny_sweep.toml", "[sweep]\nname = \"tiny\"\nscene = \"" + tiny() +
+                                                               "\"\nreplicas = 2\ndrain_time_s = 2.0\n[[axis]]\nkey = \"G\"\nvalues = [1, 2]\n");
+  ASSERT_EQ(run_silo("sweep " + f + " --quiet --out " + dir + "/serial").code, 0);
+  const Result r = run_silo("sweep " + f + " --out " + dir + "/jobs --jobs 2");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("2 jobs of 1 thread each"), std::string::npos) << r.output;
+  const nlohmann::json serial = read_json(dir + "/serial/sweep.json"), jobs = read_json(dir + "/jobs/sweep.json");
+  EXPECT_EQ(jobs["status"], "completed");
+  ASSERT_EQ(jobs["rows"].size(), serial["rows"].size());
+  for (std::size_t k = 0; k < serial["rows"].size(); ++k)
+    for (const char* col : {"label", "replica", "seed", "state_hash", "discharge_rate_per_s", "wave_speed_m_per_s"})
+      EXPECT_EQ(jobs["rows"][k][col], serial["rows"][k][col]) << k << " " << col;
+  EXPECT_TRUE(fs::exists(dir + "/jobs/sweep.md"));
+  const Result bad = run_silo("sweep " + f + " --out " + dir + "/bad --jobs 2 --shard 1/2");
+  EXPECT_NE(bad.code, 0);
+  EXPECT_NE(bad.output.find("--jobs runs shards of its own"), std::string::npos) << bad.output;
+}
+
 #ifdef SILO_MPIRUN
 TEST(SweepCli, MpirunRanksAreShardsAndRankZeroMerges) {
   // mpirun -np 2 silo sweep: rank r runs the share r + 1 of 2 (silo reads the rank from Open MPI's
