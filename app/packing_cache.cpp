@@ -103,7 +103,18 @@ Prepared prepare_settled(const sim::SimConfig& cfg, Progress& progress, bool use
   const std::string record_file = settle_record_path(out.cache_file);
   sim::Checkpoint cp;
   sim::SettleResult record;
-  bool cached = use_cache && sim::read_checkpoint_binary(out.cache_file, cp);
+  std::string why;
+  bool cached = use_cache && sim::read_checkpoint_binary(out.cache_file, cp, &why);
+  // A damaged or foreign entry is said, removed and settled again, so that it does not fail every
+  // later run of the scene.
+  auto discard = [&](const std::string& reason) {
+    progress.message("note: the cached packing " + out.cache_file + " is unusable (" + reason + "); removed, settling afresh");
+    std::error_code ec;
+    std::filesystem::remove(out.cache_file, ec);
+    std::filesystem::remove(record_file, ec);
+    cached = false;
+  };
+  if (use_cache && !cached && why != "absent") discard(why);
   if (cached && !read_settle_record(record_file, record)) {
     // A packing without its settle record (an older cache): whether it converged is unknown.
     progress.message("note: the cached packing " + out.cache_file +
@@ -111,10 +122,15 @@ Prepared prepare_settled(const sim::SimConfig& cfg, Progress& progress, bool use
     cached = false;
   }
   if (cached) {
-    out.engine = std::make_unique<sim::Engine>(cfg, cp);
-    out.from_cache = true;
-    out.settle = record;
-  } else {
+    try {
+      out.engine = std::make_unique<sim::Engine>(cfg, cp);  // checks the checkpoint (sim/checkpoint_check.h)
+      out.from_cache = true;
+      out.settle = record;
+    } catch (const sim::SimError& e) {
+      discard(e.what());
+    }
+  }
+  if (!cached) {
     const auto t0 = std::chrono::steady_clock::now();
     out.engine = std::make_unique<sim::Engine>(cfg);
     auto last = t0;

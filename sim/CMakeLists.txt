@@ -10,6 +10,7 @@ add_library(silo_sim STATIC
   neighbor_list.cpp
   particles.cpp
   checkpoint_io.cpp
+  checkpoint_check.cpp
   protocol.cpp
   validate.cpp
   time_step.cpp

@@ -1,5 +1,7 @@
 #include "sim/engine.h"
 
+#include "sim/checkpoint_check.h"
+
 #include <omp.h>
 
 #include <algorithm>
@@ -7,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numeric>
+#include <sstream>
 
 #include "sim/init_particles.h"
 #include "sim/validate.h"
@@ -40,6 +43,8 @@ Engine::Engine(const SimConfig& cfg) : cfg_(cfg) {
 
 Engine::Engine(const SimConfig& cfg, const Checkpoint& cp) : cfg_(cfg) {
   throw_if_invalid(cfg_);
+  // Everything below indexes with the checkpoint's sizes, tags and pair references (checkpoint_check.h).
+  if (const std::string problem = checkpoint_problem(cp, cfg_); !problem.empty()) throw SimError(problem);
   setup_geometry();
   geom_.plug_closed = !cp.outlet_open;
   step_ = cp.step;
@@ -233,6 +238,21 @@ void Engine::rebuild() {
     order.push_back(i);
   }
   if (removed) {
+    // Only the outlet lets particles out: one below the exit plane with the plug closed, or beyond the
+    // outlet's edges (by more than a diameter, which a grain falling from the outlet cannot drift in
+    // the diameter it falls), went through the floor in less than a check interval (a step too
+    // large, or gravity or a velocity gone wild); it is not a discharge.
+    for (int i = 0; i < n; ++i) {
+      if (!(p_.y[i] < geom_.exit_y)) continue;
+      const double d = cfg_.diameter_m;
+      if (geom_.plug_closed || p_.x[i] < geom_.outlet_left - d || p_.x[i] > geom_.outlet_right + d) {
+        std::ostringstream s;
+        s << "step " << step_ << " (t = " << time_ << " s): particle " << p_.tag[i] << " left the silo through the floor"
+          << (geom_.plug_closed ? " with the plug closed" : " outside the outlet") << ": x = (" << p_.x[i] << ", " << p_.y[i] << ", "
+          << p_.z[i] << ") m, v = (" << p_.vx[i] << ", " << p_.vy[i] << ", " << p_.vz[i] << ") m/s";
+        throw SimError(s.str());
+      }
+    }
     // Exit times in tag order within this step, so the record does not depend on memory order.
     std::vector<std::int32_t> gone;
     for (int i = 0; i < n; ++i)

@@ -6,6 +6,9 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
 
 #include "app/packing_cache.h"
 #include "app/progress.h"
@@ -39,6 +42,33 @@ class SettleCache : public ::testing::Test {
   std::string dir_;
   app::Progress quiet{true};
 };
+
+TEST_F(SettleCache, ADamagedEntryIsRemovedAndSettledAgainToTheSamePacking) {
+  // A flipped byte in the cached packing fails its checksum: it is not used, it is removed, the
+  // scene is settled again (to the same state as the first time), and the new entry loads.
+  const sim::SimConfig c = small(0.05, 1e-3);
+  const app::Prepared fresh = app::prepare_settled(c, quiet);
+  ASSERT_FALSE(fresh.from_cache);
+  {
+    std::fstream f(fresh.cache_file, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekg(2000);
+    char b = 0;
+    f.read(&b, 1);
+    b ^= 0x01;
+    f.seekp(2000);
+    f.write(&b, 1);
+  }
+  app::Progress loud{false};
+  ::testing::internal::CaptureStderr();
+  const app::Prepared again = app::prepare_settled(c, loud);
+  const std::string said = ::testing::internal::GetCapturedStderr();
+  EXPECT_FALSE(again.from_cache);
+  EXPECT_NE(said.find("is unusable (checksum mismatch (damaged)); removed, settling afresh"), std::string::npos) << said;
+  EXPECT_EQ(again.engine->state_hash(), fresh.engine->state_hash());
+  const app::Prepared third = app::prepare_settled(c, quiet);
+  EXPECT_TRUE(third.from_cache);
+  EXPECT_EQ(third.engine->state_hash(), fresh.engine->state_hash());
+}
 
 TEST_F(SettleCache, UnconvergedPackingReadsBackUnconvergedWithItsWarning) {
   const sim::SimConfig c = small(0.05, 1e-9);

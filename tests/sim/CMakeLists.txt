@@ -4,6 +4,7 @@ add_executable(sim_tests
   floor_test.cpp
   energy_test.cpp
   determinism_test.cpp
+  checkpoint_check_test.cpp
   hard_cases_test.cpp
   validate_test.cpp
   run_checks_test.cpp

@@ -1,0 +1,90 @@
+#include "sim/checkpoint_check.h"
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "sim/particles.h"
+
+namespace silo::sim {
+
+namespace {
+
+std::string say(const char* fmt, long long a = 0, long long b = 0, double x = 0) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, fmt, a, b, x);
+  return buf;
+}
+
+}  // namespace
+
+std::string checkpoint_problem(const Checkpoint& c, const SimConfig& cfg) {
+  const std::size_t n = c.tag.size();
+  const long long N = static_cast<long long>(n);
+  // Sizes.
+  const struct {
+    const char* name;
+    std::size_t size;
+  } per_particle[] = {{"radius", c.radius.size()}, {"x", c.x.size()},   {"y", c.y.size()},   {"z", c.z.size()},
+                      {"vx", c.vx.size()},         {"vy", c.vy.size()}, {"vz", c.vz.size()}, {"wx", c.wx.size()},
+                      {"wy", c.wy.size()},         {"wz", c.wz.size()}, {"fx", c.fx.size()}, {"fy", c.fy.size()},
+                      {"fz", c.fz.size()},         {"tx", c.tx.size()}, {"ty", c.ty.size()}, {"tz", c.tz.size()}};
+  for (const auto& a : per_particle)
+    if (a.size != n) return std::string("checkpoint: ") + a.name + say(" holds %lld values for %lld particles", static_cast<long long>(a.size), N);
+  if (c.wall_history.size() != n * kWallSlots * 3)
+    return say("checkpoint: wall_history holds %lld values, expected %lld (5 walls x 3 per particle)", static_cast<long long>(c.wall_history.size()),
+               N * kWallSlots * 3);
+  const std::size_t p = c.pair_tag_a.size();
+  if (c.pair_tag_b.size() != p || c.pair_history.size() != 3 * p)
+    return say("checkpoint: the pair arrays disagree (%lld first tags, %lld second tags)", static_cast<long long>(p),
+               static_cast<long long>(c.pair_tag_b.size())) + ", " + std::to_string(c.pair_history.size()) + " history values";
+  if (c.exit_time_s.size() != c.exit_tag.size())
+    return say("checkpoint: %lld exit tags but %lld exit times", static_cast<long long>(c.exit_tag.size()), static_cast<long long>(c.exit_time_s.size()));
+  // Tags.
+  const long long count = cfg.count;
+  if (N + static_cast<long long>(c.exit_tag.size()) > count)
+    return say("checkpoint: %lld particles and %lld exits, more than the scene's particles.count", N, static_cast<long long>(c.exit_tag.size())) +
+           " = " + std::to_string(count);
+  std::vector<std::uint8_t> state(static_cast<std::size_t>(count), 0);  // 1 = in the silo, 2 = exited
+  for (std::size_t k = 0; k < n; ++k) {
+    const long long t = c.tag[k];
+    if (t < 0 || t >= count) return say("checkpoint: particle %lld has tag %lld, outside [0, particles.count)", static_cast<long long>(k), t);
+    if (k > 0 && c.tag[k] <= c.tag[k - 1]) return say("checkpoint: tags not strictly increasing at particle %lld (tag %lld)", static_cast<long long>(k), t);
+    state[static_cast<std::size_t>(t)] = 1;
+  }
+  for (std::size_t e = 0; e < c.exit_tag.size(); ++e) {
+    const long long t = c.exit_tag[e];
+    if (t < 0 || t >= count) return say("checkpoint: exit %lld has tag %lld, outside [0, particles.count)", static_cast<long long>(e), t);
+    if (state[static_cast<std::size_t>(t)] != 0) return say("checkpoint: tag %lld is both in the silo and among the exits (exit %lld)", t, static_cast<long long>(e));
+    state[static_cast<std::size_t>(t)] = 2;
+    if (!std::isfinite(c.exit_time_s[e])) return say("checkpoint: exit %lld (tag %lld) has a non-finite time", static_cast<long long>(e), t);
+  }
+  for (std::size_t q = 0; q < p; ++q) {
+    const long long a = c.pair_tag_a[q], b = c.pair_tag_b[q];
+    auto live = [&](long long t) { return t >= 0 && t < count && state[static_cast<std::size_t>(t)] == 1; };
+    if (!live(a) || !live(b))
+      return say("checkpoint: pair %lld refers to tag %lld, which is not a particle in the silo", static_cast<long long>(q), live(a) ? b : a);
+    if (a >= b) return say("checkpoint: pair %lld has tags %lld", static_cast<long long>(q), a) + " and " + std::to_string(b) + " (the first must be below the second)";
+    for (int i = 0; i < 3; ++i)
+      if (!std::isfinite(c.pair_history[3 * q + i])) return say("checkpoint: pair %lld (tags %lld) has a non-finite history", static_cast<long long>(q), a);
+  }
+  // Numbers.
+  if (c.step < 0 || !std::isfinite(c.time_s) || c.time_s < 0) return say("checkpoint: step %lld, time %g s", c.step, 0, c.time_s);
+  const double d = cfg.diameter_m;
+  for (std::size_t k = 0; k < n; ++k) {
+    const long long t = c.tag[k];
+    const double v[] = {c.radius[k], c.x[k], c.y[k], c.z[k], c.vx[k], c.vy[k], c.vz[k], c.wx[k], c.wy[k], c.wz[k],
+                        c.fx[k],     c.fy[k], c.fz[k], c.tx[k], c.ty[k], c.tz[k]};
+    for (double x : v)
+      if (!std::isfinite(x)) return say("checkpoint: particle tag %lld has a non-finite value (NaN or infinity)", t);
+    for (int i = 0; i < kWallSlots * 3; ++i)
+      if (!std::isfinite(c.wall_history[k * kWallSlots * 3 + i])) return say("checkpoint: particle tag %lld has a non-finite wall history", t);
+    if (!(c.radius[k] > 0)) return say("checkpoint: particle tag %lld has radius %g m", t, 0, c.radius[k]);
+    if (c.x[k] < -d || c.x[k] > cfg.width_m + d || c.z[k] < -d || c.z[k] > cfg.depth_m + d)
+      return say("checkpoint: particle tag %lld lies outside the silo's walls (x = %g m", t, 0, c.x[k]) + ", z = " + std::to_string(c.z[k]) + " m)";
+    if (std::abs(c.y[k]) > 10 * (cfg.height_m + d)) return say("checkpoint: particle tag %lld lies far outside the silo (y = %g m)", t, 0, c.y[k]);
+  }
+  return "";
+}
+
+}  // namespace silo::sim

@@ -1,0 +1,141 @@
+// Checkpoints from files are checked before the engine indexes with them (sim/checkpoint_check.h),
+// and the binary form carries a checksum (sim/checkpoint_io.h): each kind of damage that crashed or
+// silently changed a run under ASan (issue 15: a pair tag of 1e9, short arrays, flipped bytes) is
+// refused with the field and the particle named; the untouched checkpoint still loads.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <string>
+
+#include "sim/checkpoint_io.h"
+#include "sim_test_helpers.h"
+
+namespace silo::sim {
+namespace {
+
+struct Flowing {
+  SimConfig cfg;
+  Checkpoint cp;
+};
+
+// A small silo after 0.6 s of flow: contacts (pair histories) and exits present.
+const Flowing& flowing() {
+  static const Flowing f = [] {
+    Flowing x;
+    x.cfg = testing::small_silo_config();
+    x.cfg.count = 300;
+    x.cfg.settle_max_time_s = 0.15;
+    Engine e(x.cfg);
+    settle(e);
+    open_and_reset(e);
+    e.step(6000);
+    x.cp = e.checkpoint();
+    return x;
+  }();
+  return f;
+}
+
+// The engine refuses cp with a SimError whose message contains `words`.
+void expect_refused(const Checkpoint& cp, const std::string& words) {
+  try {
+    Engine e(flowing().cfg, cp);
+    ADD_FAILURE() << "accepted; expected a refusal with '" << words << "'";
+  } catch (const SimError& err) {
+    EXPECT_NE(std::string(err.what()).find(words), std::string::npos) << err.what();
+  }
+}
+
+}  // namespace
+
+TEST(CheckpointCheck, TheUntouchedCheckpointLoads) {
+  const Flowing& f = flowing();
+  ASSERT_GT(f.cp.pair_tag_a.size(), 10u);
+  ASSERT_GT(f.cp.exit_tag.size(), 0u);
+  EXPECT_NO_THROW(Engine(f.cfg, f.cp));
+}
+
+TEST(CheckpointCheck, EachDamageIsRefusedWithWhatIsWrong) {
+  const Checkpoint& good = flowing().cp;
+  {
+    Checkpoint c = good;
+    c.pair_tag_b[3] = 1000000000;  // the tampered pair tag that segfaulted the neighbour list
+    expect_refused(c, "pair 3 refers to tag 1000000000");
+  }
+  {
+    Checkpoint c = good;
+    c.x.pop_back();
+    expect_refused(c, "x holds");
+  }
+  {
+    Checkpoint c = good;
+    c.wall_history.resize(3);
+    expect_refused(c, "wall_history holds 3 values");
+  }
+  {
+    Checkpoint c = good;
+    c.pair_history.pop_back();
+    expect_refused(c, "the pair arrays disagree");
+  }
+  {
+    Checkpoint c = good;
+    c.vy[7] = std::numeric_limits<double>::quiet_NaN();
+    expect_refused(c, "particle tag " + std::to_string(c.tag[7]) + " has a non-finite value");
+  }
+  {
+    Checkpoint c = good;
+    c.tag[5] = c.tag[4];
+    expect_refused(c, "tags not strictly increasing at particle 5");
+  }
+  {
+    Checkpoint c = good;
+    c.exit_tag[0] = c.tag[0];
+    expect_refused(c, "is both in the silo and among the exits");
+  }
+  {
+    Checkpoint c = good;
+    c.tag.back() = -3;
+    expect_refused(c, "tag -3");
+  }
+  {
+    Checkpoint c = good;
+    c.x[2] = 1e6;
+    expect_refused(c, "outside the silo's walls");
+  }
+  {
+    Checkpoint c = good;
+    std::swap(c.pair_tag_a[0], c.pair_tag_b[0]);
+    expect_refused(c, "the first must be below the second");
+  }
+}
+
+TEST(CheckpointIo, AFlippedByteFailsTheChecksumAndSaysSo) {
+  const std::string path = ::testing::TempDir() + "/silo_checksum.bin";
+  write_checkpoint_binary(path, flowing().cp);
+  Checkpoint back;
+  std::string why;
+  ASSERT_TRUE(read_checkpoint_binary(path, back, &why)) << why;
+  EXPECT_EQ(back.x, flowing().cp.x);
+  // Flip one bit in the middle of the positions.
+  {
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekg(4000);
+    char b = 0;
+    f.read(&b, 1);
+    b ^= 0x10;
+    f.seekp(4000);
+    f.write(&b, 1);
+  }
+  EXPECT_FALSE(read_checkpoint_binary(path, back, &why));
+  EXPECT_NE(why.find("checksum"), std::string::npos) << why;
+  // Truncated, and absent.
+  std::filesystem::resize_file(path, 100);
+  EXPECT_FALSE(read_checkpoint_binary(path, back, &why));
+  EXPECT_FALSE(why.empty());
+  EXPECT_FALSE(read_checkpoint_binary(path + ".none", back, &why));
+  EXPECT_EQ(why, "absent");
+}
+
+}  // namespace silo::sim
