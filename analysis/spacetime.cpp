@@ -43,6 +43,42 @@ SpacetimeField SpacetimeField::from_columns(std::vector<double> height_m, const 
   return f;
 }
 
+SpacetimeField average_in_time(const SpacetimeField& f, std::size_t k) {
+  if (k <= 1) return f;
+  SpacetimeField out;
+  out.height_m = f.height_m;
+  const std::size_t nb = f.n_heights(), blocks = f.n_times() / k;
+  const bool has_phi = f.phi.size() == f.vy_m_per_s.size();
+  out.vy_m_per_s.assign(blocks * nb, 0.0);
+  if (has_phi) out.phi.assign(blocks * nb, 0.0);
+  std::vector<int> n_vy(nb), n_phi(nb);
+  for (std::size_t b = 0; b < blocks; ++b) {
+    double t = 0;
+    std::fill(n_vy.begin(), n_vy.end(), 0);
+    std::fill(n_phi.begin(), n_phi.end(), 0);
+    double* vy = &out.vy_m_per_s[b * nb];
+    double* phi = has_phi ? &out.phi[b * nb] : nullptr;
+    for (std::size_t i = 0; i < k; ++i) {
+      const std::size_t row = b * k + i;
+      t += f.time_s[row];
+      for (std::size_t j = 0; j < nb; ++j) {
+        const double v = f.vy_m_per_s[row * nb + j];
+        if (std::isfinite(v)) vy[j] += v, ++n_vy[j];
+        if (phi) {
+          const double p = f.phi[row * nb + j];
+          if (std::isfinite(p)) phi[j] += p, ++n_phi[j];
+        }
+      }
+    }
+    out.time_s.push_back(t / static_cast<double>(k));
+    for (std::size_t j = 0; j < nb; ++j) {
+      vy[j] = n_vy[j] ? vy[j] / n_vy[j] : std::numeric_limits<double>::quiet_NaN();
+      if (phi) phi[j] = n_phi[j] ? phi[j] / n_phi[j] : std::numeric_limits<double>::quiet_NaN();
+    }
+  }
+  return out;
+}
+
 double recommended_sample_interval_s(double speed_m_per_s, double bin_height_m, double dt_s,
                                      double max_bins_per_sample) {
   if (!(speed_m_per_s > 0) || !(bin_height_m > 0) || !(dt_s > 0)) return dt_s;

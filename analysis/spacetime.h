@@ -49,6 +49,11 @@ struct SpacetimeField {
   static SpacetimeField from_columns(std::vector<double> height_m, const std::vector<Column>& columns);
 };
 
+// The field averaged over blocks of k consecutive samples (a trailing partial block is dropped): per
+// bin the mean of the finite values (NaN if none), the block's mean time; phi likewise when stored.
+// For files sampled much finer than the analysis needs (a 1 ms LAMMPS record at E = 1e4).
+SpacetimeField average_in_time(const SpacetimeField& field, std::size_t k);
+
 // Largest sample interval at which a front moving at speed_m_per_s (e.g. c0 = sqrt(E/ρ)) advances no
 // more than max_bins_per_sample bins between samples, rounded down to a whole number of time steps
 // (at least one step). E.g. c0 = 316 m/s, bin 1 m, 2 bins -> 6.3e-3 s; c0 = 3162 m/s -> 6.3e-4 s.

@@ -105,23 +105,43 @@ FileAnalysis analyze_file(const AnalyzeOptions& o) {
   store::StoreReader reader(file);  // StoreError names the file and what is missing
   store::SpacetimeData data = reader.read_spacetime();
   a.warning = data.warning;
-  const analysis::SpacetimeField field = store::to_field(std::move(data));
-  a.columns = field.n_times();
-  a.heights = field.n_heights();
+  analysis::SpacetimeField field = store::to_field(std::move(data));
   // The real run's tracker settings, for the file's scene or the one the options describe: both kinds
   // of wave, as silo run measures them (the flow waves "waves" and the static front "waves_static").
   a.scene = analysis_scene(reader, o, a.notes);
   const Scene& scene = a.scene;
-  // The filters' windows keep their length in seconds at the file's own sample interval.
-  std::vector<double> steps;
-  for (std::size_t k = 1; k < field.time_s.size() && steps.size() < 4096; ++k) steps.push_back(field.time_s[k] - field.time_s[k - 1]);
-  std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
-  const double interval = steps.empty() ? analysis::kNaN : steps[steps.size() / 2];
+  // The filters' windows keep their length in seconds at the file's own sample interval; a file
+  // sampled at least twice as finely as silo's rule for its c0 (2 bins per sample at c0) is first
+  // averaged in time to about that rule: the slant stack's slowest trial speed and its lines' memory
+  // are in samples (a 1 ms LAMMPS record at E = 1e4, 20 times finer, found no slant-stack peak).
+  auto median_interval = [](const analysis::SpacetimeField& f) {
+    std::vector<double> steps;
+    for (std::size_t k = 1; k < f.time_s.size() && steps.size() < 4096; ++k) steps.push_back(f.time_s[k] - f.time_s[k - 1]);
+    if (steps.empty()) return analysis::kNaN;
+    std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
+    return steps[steps.size() / 2];
+  };
+  a.columns = field.n_times();
+  a.heights = field.n_heights();
+  double interval = median_interval(field);
+  std::size_t averaged_over = 1;
+  const double rule = analysis::recommended_sample_interval_s(std::sqrt(scene.sim.youngs_modulus_pa / scene.sim.density_kg_per_m3),
+                                                              scene.output.bin_height_m, scene.sim.dt_s);
+  if (interval > 0 && rule >= 2 * interval) {
+    const auto k = static_cast<std::size_t>(rule / interval);
+    field = analysis::average_in_time(field, k);
+    a.notes.push_back("the file is sampled every " + number(interval) + " s, " + std::to_string(k) +
+                      " times finer than silo's rule for this E (" + number(rule) + " s): averaged over " + std::to_string(k) +
+                      " samples before the analysis");
+    interval = median_interval(field);
+    averaged_over = k;
+  }
   a.waves = analysis::analyze_spacetime(field, flow_wave_config(scene, 0, interval));
   a.waves_static = analysis::analyze_spacetime(field, static_front_config(scene, 0, interval));
   nlohmann::json& j = a.json;
   j["file"] = file;
-  j["spacetime"] = {{"columns", field.n_times()}, {"heights", field.n_heights()}};
+  j["spacetime"] = {{"columns", a.columns}, {"heights", a.heights}, {"averaged_over_samples", averaged_over},
+                    {"analysed_sample_interval_s", interval}};
   if (!a.warning.empty()) j["warning"] = a.warning;
   if (!a.notes.empty()) j["notes"] = a.notes;
   j["scene_values"] = {{"youngs_modulus_pa", scene.sim.youngs_modulus_pa},

@@ -130,3 +130,27 @@ TEST(SpacetimeSampler, RecommendedIntervalLetsC0AdvanceTwoBins) {
   // The front advances at most 2 bins per sample at the recommended interval.
   EXPECT_LE(3162.0 * recommended_sample_interval_s(3162.0, 1.0, 1e-4), 2.0);
 }
+
+// average_in_time: block means per bin over the finite values, the block's mean time, a trailing
+// partial block dropped, NaN where a bin is empty for the whole block.
+TEST(AverageInTime, BlockMeansSkipEmptySamples) {
+  SpacetimeField f;
+  f.height_m = {0.5, 1.5};
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  // 5 samples: t = 0..4; bin 0 = t, bin 1 = NaN except at t = 1 (value 10).
+  for (int k = 0; k < 5; ++k) {
+    f.time_s.push_back(k);
+    f.vy_m_per_s.push_back(k);
+    f.vy_m_per_s.push_back(k == 1 ? 10.0 : nan);
+  }
+  const SpacetimeField a = average_in_time(f, 2);
+  ASSERT_EQ(a.n_times(), 2u);
+  EXPECT_DOUBLE_EQ(a.time_s[0], 0.5);
+  EXPECT_DOUBLE_EQ(a.time_s[1], 2.5);
+  EXPECT_DOUBLE_EQ(a.vy(0, 0), 0.5);
+  EXPECT_DOUBLE_EQ(a.vy(1, 0), 2.5);
+  EXPECT_DOUBLE_EQ(a.vy(0, 1), 10.0);
+  EXPECT_TRUE(std::isnan(a.vy(1, 1)));
+  EXPECT_TRUE(a.phi.empty());
+  EXPECT_EQ(average_in_time(f, 1).n_times(), 5u);
+}
