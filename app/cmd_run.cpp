@@ -42,6 +42,12 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+std::string fmt_number(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+
 // When a run fails on a step taken from the contact rule, say so and how to take a smaller one.
 std::string time_step_hint(const sim::SimConfig& c) {
   if (c.dt_rule != sim::TimeStepRule::Contact) return "";
@@ -175,7 +181,16 @@ int run_command(const GlobalOptions& g, const RunOptions& o) {
       prep = prepare_settled(scene.sim, progress, !g.no_cache);
     } catch (const sim::SimError& err) {
       pipeline::uninstall_stop_handlers();
-      throw sim::SimError(std::string("while settling: ") + err.what() + time_step_hint(scene.sim));
+      // At large Γ (soft grains under strong gravity) the settle's collapse can press grains beyond
+      // the contact model's range at any step (G = 20, E = 1e4 on the default scene: the same particle
+      // at the same time with half the step); more drag while settling carries it (50 /s did).
+      const std::string what = err.what();
+      const bool overlap = what.find("beyond the contact model's range") != std::string::npos ||
+                           what.find("left the silo through") != std::string::npos;
+      throw sim::SimError("while settling: " + what + time_step_hint(scene.sim) +
+                          (overlap ? "; or more drag while settling, e.g. --set protocol.settle_damping_per_s=50 (now " +
+                                         fmt_number(scene.sim.settle_damping_per_s) + " /s)"
+                                   : ""));
     } catch (const SettleInterrupted& stop) {
       // Nothing drained and nothing cached: a summary that says so, and the signal's exit code.
       progress.finish();
@@ -197,6 +212,15 @@ int run_command(const GlobalOptions& g, const RunOptions& o) {
   }
   sim::Engine& e = *prep.engine;
   rec.settle = prep.settle;
+  // The settled packing beyond Hertz's validity is a warning of its own (the engine's once-only warning
+  // fired while settling, before anyone listened): the paper's high-G, low-E corners run, and say so.
+  if (const double r = e.max_overlap_ratio(); r > sim::Engine::kHertzValidity) {
+    char w[224];
+    std::snprintf(w, sizeof w, "settled packing: max overlap delta/R = %.3g exceeds %.1f, where Hertz contact is outside its validity; results are qualitative",
+                  r, sim::Engine::kHertzValidity);
+    progress.message(std::string("warning: ") + w);
+    rec.warnings.push_back(w);
+  }
   rec.settled_from_cache = prep.from_cache;
   e.on_warning = [&](const std::string& w) {
     progress.message("warning: " + w);

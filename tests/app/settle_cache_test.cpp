@@ -152,4 +152,28 @@ TEST(SettleCli, UnconvergedSettleIsAWarningInTheSummary) {
   }
 }
 
+TEST(SettleCli, APackingBeyondHertzValidityIsAWarningFreshAndCached) {
+  // Soft grains under strong gravity (E = 1e4, G = 10 on the tiny scene: max delta/R ~ 0.6 settled)
+  // run, and say that Hertz is outside its validity with the measured max delta/R, whether the packing
+  // was settled now or read from the cache (the engine's own once-only warning fired while settling,
+  // before the run listened, and the summary had none). The stiff default (E = 1e5, G = 1) has none.
+  using namespace silo::test;
+  const std::string out = fresh_dir("settle-hertz");
+  for (const std::string run : {"/a", "/b"}) {
+    const Result r = run_silo("run " + tiny() + " --set E=1e4 --set G=10 --set protocol.drain_time_s=0.2 --no-render --out " + out + run);
+    ASSERT_EQ(r.code, 0) << r.output;
+    const nlohmann::json j = read_json(out + run + "/summary.json");
+    std::string w;
+    for (const auto& x : j["warnings"])
+      if (x.get<std::string>().find("Hertz contact is outside its validity") != std::string::npos) w = x.get<std::string>();
+    ASSERT_FALSE(w.empty()) << j["warnings"].dump();
+    const double r_settled = std::stod(w.substr(w.find("delta/R = ") + 10));
+    EXPECT_GT(r_settled, 0.1) << w;
+    EXPECT_LE(r_settled, j["max_overlap_ratio"].get<double>() + 1e-3) << w;
+  }
+  const Result stiff = run_silo("run " + tiny() + " --set protocol.drain_time_s=0.2 --no-render --out " + out + "/stiff");
+  ASSERT_EQ(stiff.code, 0) << stiff.output;
+  EXPECT_EQ(read_json(out + "/stiff/summary.json")["warnings"].dump().find("Hertz"), std::string::npos);
+}
+
 }  // namespace
