@@ -215,13 +215,17 @@ void write_vector(hid_t parent, const std::string& name, hid_t mem_type, hid_t f
   const hsize_t dims[1] = {count};
   Handle space = check(H5Screate_simple(1, dims, nullptr), "H5Screate_simple");
   Handle dcpl = check(H5Pcreate(H5P_DATASET_CREATE), "H5Pcreate");
-  if (deflate_level >= 1 && count > 0) {
-    // About 64 KiB per chunk: large enough to compress well, small enough to read a slice cheaply.
+  if (count > 0) {
+    // About 64 KiB per chunk: large enough to compress well, small enough to read a slice cheaply;
+    // a Fletcher32 checksum per chunk, verified on every read (a flipped bit is a read error).
     const std::size_t element = H5Tget_size(mem_type);
     const hsize_t chunk[1] = {std::min<hsize_t>(count, std::max<std::size_t>(1, 65536 / element))};
     check(H5Pset_chunk(dcpl.get(), 1, chunk), "H5Pset_chunk");
-    check(H5Pset_shuffle(dcpl.get()), "H5Pset_shuffle");
-    check(H5Pset_deflate(dcpl.get(), static_cast<unsigned>(deflate_level)), "H5Pset_deflate");
+    if (deflate_level >= 1) {
+      check(H5Pset_shuffle(dcpl.get()), "H5Pset_shuffle");
+      check(H5Pset_deflate(dcpl.get(), static_cast<unsigned>(deflate_level)), "H5Pset_deflate");
+    }
+    check(H5Pset_fletcher32(dcpl.get()), "H5Pset_fletcher32");
   }
   const std::string context = "cannot write dataset " + name;
   Handle dataset =

@@ -36,6 +36,9 @@ struct Extendible {
     Handle space = check(H5Screate_simple(rank, dims, max_dims), "H5Screate_simple " + path);
     Handle dcpl = check(H5Pcreate(H5P_DATASET_CREATE), "H5Pcreate");
     check(H5Pset_chunk(dcpl.get(), rank, chunk), "H5Pset_chunk " + path);
+    // A checksum per chunk (HDF5's Fletcher32 filter, verified on every read): a flipped bit is a read
+    // error naming the dataset, not a silently different number.
+    check(H5Pset_fletcher32(dcpl.get()), "H5Pset_fletcher32 " + path);
     if (deflate_level >= 1) {
       check(H5Pset_shuffle(dcpl.get()), "H5Pset_shuffle");
       check(H5Pset_deflate(dcpl.get(), static_cast<unsigned>(deflate_level)), "H5Pset_deflate");
