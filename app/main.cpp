@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <iostream>
 
+#include "app/store/library.h"
 #include "app/commands.h"
 #include "app/replicas.h"
 #include "app/scene_file.h"
@@ -34,6 +35,7 @@ const CLI::Validator kNonNegative = number_above(0, true);
 }  // namespace
 
 int main(int argc, char** argv) {
+  silo::store::skip_library_shutdown_at_exit();  // before any HDF5 call (app/store/library.h)
   // llvmpipe draws with every core by default; the simulation needs them more. One rasteriser thread
   // (unless the user chose otherwise) keeps movie-mode rendering from slowing the simulation.
   setenv("LP_NUM_THREADS", "1", /*overwrite=*/0);

@@ -1,7 +1,14 @@
 #include "app/store/h5_util.h"
+#include "app/store/library.h"
 
 #include <algorithm>
 #include <sstream>
+
+namespace silo::store {
+
+void skip_library_shutdown_at_exit() { H5dont_atexit(); }
+
+}  // namespace silo::store
 
 namespace silo::store::h5 {
 
