@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <functional>
 #include <mutex>
+#include <filesystem>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -128,21 +129,60 @@ render::FrameInput live_frame_input(const sim::Engine& e, const Scene& scene, co
 // demos. click:W presses a widget (Play, Pause, Step, Open outlet, Export PNG, ...); until:T waits
 // until the simulated time reaches T s; export:PATH writes the current frame as the Export button
 // does; quit closes the window. At the end one line reports the time and the discharge count.
-void run_script(gui::GuiWindow& window, gui::GuiControls& c, const std::string& script,
-                const std::function<gui::GuiReadout()>& readout) {
-  std::vector<std::string> steps;
+// The script is read and checked before any thread starts (a bad step used to throw inside the
+// window's loop, with the simulation and render threads running: std::terminate, exit 134).
+struct ScriptStep {
+  std::string text, verb, arg;
+  double until_s = 0;
+};
+
+std::vector<ScriptStep> parse_script(const std::string& script) {
+  std::vector<ScriptStep> steps;
   std::stringstream ss(script);
-  for (std::string step; std::getline(ss, step, ';');)
-    if (!step.empty()) steps.push_back(step);
-  for (const std::string& step : steps) {
-    const auto colon = step.find(':');
-    const std::string verb = step.substr(0, colon), arg = colon == std::string::npos ? "" : step.substr(colon + 1);
+  for (std::string text; std::getline(ss, text, ';');) {
+    if (text.empty()) continue;
+    ScriptStep s;
+    s.text = text;
+    const auto colon = text.find(':');
+    s.verb = text.substr(0, colon);
+    s.arg = colon == std::string::npos ? "" : text.substr(colon + 1);
+    if (s.verb == "until") {
+      std::size_t used = 0;
+      try {
+        s.until_s = std::stod(s.arg, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used == 0 || used != s.arg.size() || !std::isfinite(s.until_s) || s.until_s < 0)
+        throw std::runtime_error("--script: step '" + text + "': until needs a time in seconds, e.g. until:1.5");
+    } else if (s.verb == "export") {
+      if (s.arg.empty()) throw std::runtime_error("--script: step '" + text + "': export needs a path, e.g. export:frame.png");
+      const std::filesystem::path parent = std::filesystem::absolute(s.arg).parent_path();
+      std::error_code ec;
+      if (!std::filesystem::is_directory(parent, ec))
+        throw std::runtime_error("--script: step '" + text + "': the folder " + parent.string() + " does not exist");
+    } else if (s.verb == "click") {
+      if (s.arg.empty()) throw std::runtime_error("--script: step '" + text + "': click needs a widget, e.g. click:Open outlet");
+    } else if (s.verb != "quit") {
+      throw std::runtime_error("--script: unknown step '" + text + "' (click:W, until:T, export:PATH, quit)");
+    }
+    steps.push_back(s);
+  }
+  return steps;
+}
+
+void run_script(gui::GuiWindow& window, gui::GuiControls& c, const std::vector<ScriptStep>& steps,
+                const std::function<gui::GuiReadout()>& readout) {
+  for (const ScriptStep& st : steps) {
+    const std::string& verb = st.verb;
+    const std::string& arg = st.arg;
+    const std::string& step = st.text;
     if (verb == "click") {
       window.script().click(arg);
       while (window.script().busy() && window.frame()) {
       }
     } else if (verb == "until") {
-      const double t = std::stod(arg);
+      const double t = st.until_s;
       const auto start = std::chrono::steady_clock::now();
       while (readout().time_s < t && window.frame())
         if (std::chrono::steady_clock::now() - start > std::chrono::minutes(5)) throw std::runtime_error("--script: timed out at " + step);
@@ -181,6 +221,7 @@ int gui_command(const GlobalOptions& g, const std::string& scene_path, const std
     return 1;
   }
   Scene scene = load_scene(scene_path, sets);
+  const std::vector<ScriptStep> steps = parse_script(script);  // a bad script is refused before anything starts
   Progress progress(g.quiet);
   Prepared prep = prepare_settled(scene.sim, progress, !g.no_cache, /*open=*/false);
   prep.engine->reset_clock();
@@ -328,25 +369,33 @@ int gui_command(const GlobalOptions& g, const std::string& scene_path, const std
     image_new = false;
     return true;
   };
-  {
+  // Whatever ends the window (its close, the script's end, or an error: a failed glfwInit, an export
+  // that cannot be written), the threads are stopped and joined before the error goes on.
+  auto stop_threads = [&] {
+    {
+      std::lock_guard l(cmd.m);
+      cmd.quit = true;
+    }
+    done = true;
+    sim_thread.join();
+    frames.close();
+    render_thread.join();
+  };
+  try {
     gui::GuiWindow window(c, gui::GuiOptions{1280, 800, "silo: " + scene.name, script.empty()});
     if (script.empty()) {
       window.run();
     } else {
-      run_script(window, c, script, [&] {
+      run_script(window, c, steps, [&] {
         std::lock_guard lock(image_mutex);
         return latest_readout;
       });
     }
+  } catch (...) {
+    stop_threads();
+    throw;
   }
-  {
-    std::lock_guard l(cmd.m);
-    cmd.quit = true;
-  }
-  done = true;
-  sim_thread.join();
-  frames.close();
-  render_thread.join();
+  stop_threads();
   return 0;
 }
 
