@@ -20,6 +20,7 @@
 #include "analysis/discharge.h"
 #include "analysis/wave_tracker.h"
 #include "app/commands.h"
+#include "app/pipeline/signals.h"
 #include "app/packing_cache.h"
 #include "app/render_output.h"
 #include "app/run/in_situ_run.h"
@@ -174,17 +175,18 @@ std::vector<ScriptStep> parse_script(const std::string& script) {
 void run_script(gui::GuiWindow& window, gui::GuiControls& c, const std::vector<ScriptStep>& steps,
                 const std::function<gui::GuiReadout()>& readout) {
   for (const ScriptStep& st : steps) {
+    if (pipeline::stop_requested()) break;
     const std::string& verb = st.verb;
     const std::string& arg = st.arg;
     const std::string& step = st.text;
     if (verb == "click") {
       window.script().click(arg);
-      while (window.script().busy() && window.frame()) {
+      while (window.script().busy() && !pipeline::stop_requested() && window.frame()) {
       }
     } else if (verb == "until") {
       const double t = st.until_s;
       const auto start = std::chrono::steady_clock::now();
-      while (readout().time_s < t && window.frame())
+      while (readout().time_s < t && !pipeline::stop_requested() && window.frame())
         if (std::chrono::steady_clock::now() - start > std::chrono::minutes(5)) throw std::runtime_error("--script: timed out at " + step);
     } else if (verb == "export") {
       std::string err;
@@ -223,7 +225,17 @@ int gui_command(const GlobalOptions& g, const std::string& scene_path, const std
   Scene scene = load_scene(scene_path, sets);
   const std::vector<ScriptStep> steps = parse_script(script);  // a bad script is refused before anything starts
   Progress progress(g.quiet);
-  Prepared prep = prepare_settled(scene.sim, progress, !g.no_cache, /*open=*/false);
+  // Ctrl-C or SIGTERM, in the settle or in the window, closes the window and ends as silo run does
+  // (130 / 143); before, SIGINT killed the GUI at once.
+  pipeline::install_stop_handlers();
+  Prepared prep;
+  try {
+    prep = prepare_settled(scene.sim, progress, !g.no_cache, /*open=*/false);
+  } catch (const SettleInterrupted&) {
+    pipeline::uninstall_stop_handlers();
+    std::fprintf(stderr, "silo gui: interrupted while settling\n");
+    return exit_code_for_stop(pipeline::stop_signal());
+  }
   prep.engine->reset_clock();
   // Open-ended: a sample every chunk from the start, each one's column in a data frame.
   RunSchedule schedule;
@@ -384,7 +396,8 @@ int gui_command(const GlobalOptions& g, const std::string& scene_path, const std
   try {
     gui::GuiWindow window(c, gui::GuiOptions{1280, 800, "silo: " + scene.name, script.empty()});
     if (script.empty()) {
-      window.run();
+      while (window.frame())
+        if (pipeline::stop_requested()) window.request_close();
     } else {
       run_script(window, c, steps, [&] {
         std::lock_guard lock(image_mutex);
@@ -393,9 +406,15 @@ int gui_command(const GlobalOptions& g, const std::string& scene_path, const std
     }
   } catch (...) {
     stop_threads();
+    pipeline::uninstall_stop_handlers();
     throw;
   }
   stop_threads();
+  pipeline::uninstall_stop_handlers();
+  if (pipeline::stop_requested()) {
+    std::fprintf(stderr, "silo gui: interrupted; the window closed\n");
+    return exit_code_for_stop(pipeline::stop_signal());
+  }
   return 0;
 }
 

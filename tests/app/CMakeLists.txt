@@ -71,6 +71,10 @@ if(TARGET silo AND SILO_XVFB_RUN)
                    ${CMAKE_CURRENT_SOURCE_DIR}/scenes/tiny.toml)
   set_tests_properties(app_gui_script_errors PROPERTIES LABELS app TIMEOUT 300
                        ENVIRONMENT "OMP_WAIT_POLICY=passive;SILO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/gui-cache")
+  add_test(NAME app_gui_sigint
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_sigint_test.sh $<TARGET_FILE:silo> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/tiny.toml)
+  set_tests_properties(app_gui_sigint PROPERTIES LABELS app TIMEOUT 60
+                       ENVIRONMENT "OMP_WAIT_POLICY=passive;SILO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/gui-cache")
 endif()
 
 # silo accuracy's metrics, rung table and plot geometry (no engine run; milliseconds).
