@@ -27,11 +27,6 @@ render::Rgb8 palette(std::size_t i) {
   return c[i % (sizeof c / sizeof c[0])];
 }
 
-std::string fmt(double v, int digits = 3) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*g", digits, v);
-  return b;
-}
 
 // A fitted power law drawn as a line over [x0, x1] (32 points in log x).
 ChartSeries law_line(const std::string& label, render::Rgb8 color, double x0, double x1, double prefactor, double exponent, bool dashed) {
@@ -75,6 +70,26 @@ std::vector<ChartSeries> grouped(const std::vector<SweepPointValues>& P, Key key
     out.push_back(s);
   }
   return out;
+}
+
+// The points averaged over the scene value a figure does not show: per cell of equal key(p) the
+// mean of p.*value over the points that resolved it (p.*n > 0), with the error sqrt(Σ σ²) / n.
+template <class Key>
+std::vector<SweepPointValues> cell_means(const std::vector<SweepPointValues>& P, Key key, double SweepPointValues::*value,
+                                         double SweepPointValues::*err, int SweepPointValues::*n) {
+  std::map<std::pair<double, double>, std::vector<const SweepPointValues*>> cell;
+  for (const auto& p : P)
+    if (p.*n > 0) cell[key(p)].push_back(&p);
+  std::vector<SweepPointValues> merged;
+  for (const auto& [k, v] : cell) {
+    SweepPointValues m = *v.front();
+    double sum = 0, var = 0;
+    for (const auto* p : v) sum += p->*value, var += p->*err * p->*err;
+    m.*value = sum / v.size();
+    m.*err = std::sqrt(var) / v.size();
+    merged.push_back(m);
+  }
+  return merged;
 }
 
 }  // namespace
@@ -154,18 +169,9 @@ SweepFigureFiles write_sweep_figures(const nlohmann::json& table, const fs::path
     c.y_label = "c (m/s)";
     c.log_x = c.log_y = true;
     // Per (E, G) the mean over D (the waves do not depend on D).
-    std::map<std::pair<double, double>, std::vector<const SweepPointValues*>> cell;
-    for (const auto& p : P)
-      if (p.c_n > 0) cell[{p.youngs_modulus_pa, p.gravity_g}].push_back(&p);
-    std::vector<SweepPointValues> merged;
-    for (const auto& [k, v] : cell) {
-      SweepPointValues m = *v.front();
-      double sc = 0, se = 0;
-      for (const auto* p : v) sc += p->c, se += p->c_err * p->c_err;
-      m.c = sc / v.size();
-      m.c_err = std::sqrt(se) / v.size();
-      merged.push_back(m);
-    }
+    const std::vector<SweepPointValues> merged = cell_means(
+        P, [](const SweepPointValues& p) { return std::pair{p.youngs_modulus_pa, p.gravity_g}; }, &SweepPointValues::c,
+        &SweepPointValues::c_err, &SweepPointValues::c_n);
     c.series = grouped(merged, by_e, "E", " Pa", [](const SweepPointValues& p) { return p.gravity_g; }, c_of,
                        [](const SweepPointValues& p) { return p.c_err; });
     draw("c_vs_G", c);
@@ -206,18 +212,9 @@ SweepFigureFiles write_sweep_figures(const nlohmann::json& table, const fs::path
     c.x_label = "D (m)";
     c.y_label = "W (particles/s)";
     // Per (G, D) the mean over E.
-    std::map<std::pair<double, double>, std::vector<const SweepPointValues*>> cell;
-    for (const auto& p : P)
-      if (p.w_n > 0) cell[{p.gravity_g, p.outlet_width_m}].push_back(&p);
-    std::vector<SweepPointValues> merged;
-    for (const auto& [k, v] : cell) {
-      SweepPointValues m = *v.front();
-      double sw = 0, se = 0;
-      for (const auto* p : v) sw += p->w, se += p->w_err * p->w_err;
-      m.w = sw / v.size();
-      m.w_err = std::sqrt(se) / v.size();
-      merged.push_back(m);
-    }
+    const std::vector<SweepPointValues> merged = cell_means(
+        P, [](const SweepPointValues& p) { return std::pair{p.gravity_g, p.outlet_width_m}; }, &SweepPointValues::w,
+        &SweepPointValues::w_err, &SweepPointValues::w_n);
     auto by_g = [](const SweepPointValues& p) { return p.gravity_g; };
     c.series = grouped(merged, by_g, "G", " g", [](const SweepPointValues& p) { return p.outlet_width_m; },
                        [](const SweepPointValues& p) { return p.w; }, [](const SweepPointValues& p) { return p.w_err; });
@@ -251,18 +248,10 @@ SweepFigureFiles write_sweep_figures(const nlohmann::json& table, const fs::path
     c.x_label = "G (g)";
     c.y_label = "W (particles/s)";
     c.log_x = c.log_y = true;
-    std::map<std::pair<double, double>, std::vector<const SweepPointValues*>> cell;
-    for (const auto& p : P)
-      if (p.w_n > 0) cell[{p.outlet_width_m, p.gravity_g}].push_back(&p);
-    std::vector<SweepPointValues> merged;
-    for (const auto& [k, v] : cell) {
-      SweepPointValues m = *v.front();
-      double sw = 0, se = 0;
-      for (const auto* p : v) sw += p->w, se += p->w_err * p->w_err;
-      m.w = sw / v.size();
-      m.w_err = std::sqrt(se) / v.size();
-      merged.push_back(m);
-    }
+    // Per (D, G) the mean over E.
+    const std::vector<SweepPointValues> merged = cell_means(
+        P, [](const SweepPointValues& p) { return std::pair{p.outlet_width_m, p.gravity_g}; }, &SweepPointValues::w,
+        &SweepPointValues::w_err, &SweepPointValues::w_n);
     auto by_d = [](const SweepPointValues& p) { return p.outlet_width_m; };
     c.series = grouped(merged, by_d, "D", " m", [](const SweepPointValues& p) { return p.gravity_g; },
                        [](const SweepPointValues& p) { return p.w; }, [](const SweepPointValues& p) { return p.w_err; });

@@ -32,11 +32,6 @@ void mean_and_error(const nlohmann::json& means, const char* column, const char*
   err = n >= 2 && std::isfinite(spread) ? spread : own;
 }
 
-std::string fmt(double v, int digits = 3) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*g", digits, v);
-  return b;
-}
 
 std::string pm(double v, double e) { return fmt(v) + " ± " + fmt(e, 2); }
 
@@ -64,6 +59,12 @@ bool near(const analysis::PowerLawFit& f, double target, double k = 2) {
 }
 
 }  // namespace
+
+std::string fmt(double v, int digits) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*g", digits, v);
+  return b;
+}
 
 std::vector<SweepPointValues> sweep_point_values(const nlohmann::json& table) {
   // Scene values per point label from the first row that has them.

@@ -39,6 +39,9 @@ struct SweepFits {
   std::vector<SweepClaim> claims;
 };
 
+// A number with `digits` significant digits (%g), as the report and the figures print them.
+std::string fmt(double v, int digits = 3);
+
 // Reads the points of a sweep table (the `points` means, and the rows for their scene values).
 std::vector<SweepPointValues> sweep_point_values(const nlohmann::json& table);
 
