@@ -42,6 +42,7 @@ add_library(silo_app STATIC
   output_dir.cpp
   packing_cache.cpp
   progress.cpp
+  settle_eta.cpp
   render_output.cpp
   replicas.cpp
   run/consumer_thread.cpp

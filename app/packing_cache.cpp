@@ -11,6 +11,8 @@
 #include <unistd.h>
 
 #include "app/pipeline/signals.h"
+#include "app/progress.h"
+#include "app/settle_eta.h"
 #include "sim/checkpoint_io.h"
 
 namespace silo::app {
@@ -135,17 +137,26 @@ Prepared prepare_settled(const sim::SimConfig& cfg, Progress& progress, bool use
     out.engine = std::make_unique<sim::Engine>(cfg);
     auto last = t0;
     std::int64_t last_steps = 0;
+    SettleEta eta;  // the ETA from the KE's own decay (app/settle_eta.h), not from the cap
+    bool extended = false;
     out.settle = sim::settle(*out.engine, [&](double t, double ke) {
       if (pipeline::stop_requested()) throw SettleInterrupted(t, out.engine->step_count());
+      // Past the cap the settle is in its low-drag extension (sim/protocol.h): another drag, another decay.
+      if (!extended && t > cfg.settle_max_time_s + 0.5 * cfg.dt_s) {
+        extended = true;
+        eta.reset();
+      }
+      eta.add(t, ke);
       const auto now = std::chrono::steady_clock::now();
       const double dt = std::chrono::duration<double>(now - last).count();
       const std::int64_t steps = out.engine->step_count();
       if (dt > 0.5) {
+        const double t_end = extended ? (1.0 + cfg.settle_extension) * cfg.settle_max_time_s : cfg.settle_max_time_s;
         char extra[96];
-        std::snprintf(extra, sizeof extra, "KE %.2e J/particle (target %.1e)", ke, cfg.settle_ke_per_particle_j);
-        // Past the cap the settle is in its low-drag extension (sim/protocol.h), up to twice the cap.
-        const double t_end = t > cfg.settle_max_time_s ? (1.0 + cfg.settle_extension) * cfg.settle_max_time_s : cfg.settle_max_time_s;
-        progress.update("settle", t, t_end, (steps - last_steps) / dt, extra);
+        std::snprintf(extra, sizeof extra, "KE %.2e of target %.1e J/particle", ke, cfg.settle_ke_per_particle_j);
+        progress.update("settle", t, t_end, (steps - last_steps) / dt, extra,
+                        settle_eta_text(eta.estimate(cfg.settle_ke_per_particle_j), t, t_end, extended,
+                                        progress.wall_s_per_simulated_s(t)));
         last = now;
         last_steps = steps;
       }

@@ -11,19 +11,27 @@ Progress::Progress(bool quiet, double plain_interval_s)
     : quiet_(quiet), tty_(isatty(STDERR_FILENO) != 0), plain_interval_s_(plain_interval_s),
       last_(std::chrono::steady_clock::now()), start_(last_) {}
 
+double Progress::wall_s_per_simulated_s(double t) const {
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  return t > 0 ? elapsed / t : 0;
+}
+
 void Progress::update(const std::string& phase, double t, double t_end, double steps_per_s, const std::string& extra) {
+  char eta[48] = "ETA ?";
+  if (t > 0 && t_end > t) std::snprintf(eta, sizeof eta, "ETA %.0f s", (t_end - t) * wall_s_per_simulated_s(t));
+  update(phase, t, t_end, steps_per_s, extra, eta);
+}
+
+void Progress::update(const std::string& phase, double t, double t_end, double steps_per_s, const std::string& extra,
+                      const std::string& eta_text) {
   if (quiet_) return;
   const auto now = std::chrono::steady_clock::now();
   const double since = std::chrono::duration<double>(now - last_).count();
   if (since < (tty_ ? 0.25 : plain_interval_s_)) return;
   last_ = now;
-  const double elapsed = std::chrono::duration<double>(now - start_).count();
-  const double rate = t > 0 ? elapsed / t : 0;  // wall seconds per simulated second in this phase
-  char eta[32] = "?";
-  if (t > 0 && t_end > t) std::snprintf(eta, sizeof eta, "%.0f s", (t_end - t) * rate);
-  char line[256];
-  std::snprintf(line, sizeof line, "%s: t = %.3f / %.3f s, %.0f steps/s, %s, ETA %s", phase.c_str(), t, t_end, steps_per_s,
-                extra.c_str(), eta);
+  char line[384];
+  std::snprintf(line, sizeof line, "%s: t = %.3f / %.3f s, %.0f steps/s, %s%s%s", phase.c_str(), t, t_end, steps_per_s,
+                extra.c_str(), eta_text.empty() ? "" : ", ", eta_text.c_str());
   if (tty_) {
     std::fprintf(stderr, "\r\033[K%s", line);
     open_line_ = true;
