@@ -2,12 +2,13 @@
 # Installs the Debian 12 packages silo needs; does nothing when they are all present.
 # Run as root (or with sudo). Only Debian's package registry is needed.
 set -euo pipefail
+# Not listed: libfftw3-dev (analysis/ takes its FFT from Eigen, unsupported/Eigen/FFT with its built-in
+# kissfft) and libfmt-dev (no silo source includes fmt; VTK's headers use it, and libvtk9-dev depends on it).
 packages=(
   build-essential cmake pkgconf                          # toolchain
   libgtest-dev libgmock-dev libbenchmark-dev             # tests
-  libeigen3-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libfmt-dev  # engine, scene files, CLI
+  libeigen3-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev  # engine, scene files, CLI
   libhdf5-dev hdf5-tools                                 # the run store
-  libfftw3-dev                                           # spectra in analysis/
   libosmesa6-dev libvtk9-dev libpng-dev fonts-dejavu-core ffmpeg   # headless rendering and movies
   libimgui-dev libglfw3-dev xvfb xauth                   # the GUI and its test under a virtual display
   lammps openmpi-bin jq python3                          # the reference peer and the scripts of bench/
