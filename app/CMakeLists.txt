@@ -8,10 +8,13 @@ add_subdirectory(pipeline)
 add_subdirectory(store)
 add_subdirectory(gui)
 
-# The built-in default scene is assets/scenes/default.toml, compiled in.
+# The built-in scenes, compiled in: assets/scenes/default.toml (the default, and what a scene file
+# inherits unless it names a base) and assets/scenes/paper.toml (base = "paper").
 file(READ ${PROJECT_SOURCE_DIR}/assets/scenes/default.toml SILO_DEFAULT_SCENE)
-configure_file(default_scene.inc.in ${CMAKE_CURRENT_BINARY_DIR}/default_scene.inc @ONLY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/scenes/default.toml)
+file(READ ${PROJECT_SOURCE_DIR}/assets/scenes/paper.toml SILO_PAPER_SCENE)
+configure_file(builtin_scenes.inc.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes.inc @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/scenes/default.toml
+             ${PROJECT_SOURCE_DIR}/assets/scenes/paper.toml)
 
 # The version and the git commit, refreshed at every build (cmake/version.cmake): app/version.cpp.
 add_custom_target(silo_version_inc

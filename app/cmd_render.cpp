@@ -30,6 +30,10 @@ int render_command(const GlobalOptions& g, const std::string& file, const std::s
     const std::string key = resolve_alias(set.substr(0, set.find('=')));
     if (key.rfind("output.", 0) != 0 && key.rfind("render.", 0) != 0)
       throw std::runtime_error("silo render --set " + set + ": only output.* and render.* keys change a drawing of a stored run");
+    // The frames drawn are the stored ones, at the run's times: the movie's stated pace is the run's.
+    if (key == "output.frame_interval_s" || key == "output.frame_times_s")
+      throw std::runtime_error("silo render --set " + set + ": the stored frames are drawn, at the times the run stored them; " +
+                               key + " would change nothing but the movie's stated pace (set it for a new run)");
     apply_override(scene, set);
   }
   validate_scene(scene);

@@ -117,6 +117,13 @@ int main(int argc, char** argv) {
       ->check(kNonNegative);
   sweep_cmd->add_flag("-q,--quiet", g.quiet, "no progress output");
 
+  RunOptions show;
+  auto* scene_cmd = cli.add_subcommand("scene", "scene files: show what a scene file and --set resolve to");
+  scene_cmd->require_subcommand(1);
+  auto* show_cmd = scene_cmd->add_subcommand("show", "print the resolved scene as a scene file, each value with a comment saying where it came from");
+  show_cmd->add_option("scene", show.scene, "scene file (TOML); none = the built-in default");
+  show_cmd->add_option("--set", show.sets, "override a scene key: --set key=value");
+
   std::string gui_scene;
   std::vector<std::string> gui_sets;
   auto* gui_cmd = cli.add_subcommand("gui", "explore a scene live in a window (needs a display)");
@@ -124,6 +131,17 @@ int main(int argc, char** argv) {
   gui_cmd->add_option("--set", gui_sets, "override a scene key: --set key=value");
   std::string gui_script;
   gui_cmd->add_option("--script", gui_script, "scripted interaction, e.g. \"click:Open outlet;until:1.0;export:f.png;quit\"");
+
+  // Every help page ends with the exit codes (README, "Exit codes").
+  const std::string exit_codes =
+      "Exit codes: 0 done; 1 cannot run here (silo gui without a display); 2 bad input (command line, scene file or\n"
+      "value, unreadable file: the message says which); 3 the simulation stopped with an error; 130 stopped by\n"
+      "Ctrl-C (SIGINT); 143 stopped by SIGTERM.";
+  cli.footer(exit_codes);
+  for (CLI::App* sub : cli.get_subcommands({})) {
+    sub->footer(exit_codes);
+    for (CLI::App* subsub : sub->get_subcommands({})) subsub->footer(exit_codes);
+  }
 
   try {
     cli.parse(argc, argv);
@@ -143,13 +161,25 @@ int main(int argc, char** argv) {
       if (list_keys) {
         // The resolved scene: the file's values (or the built-in default's) with the --set overrides.
         const std::string from = run.scene.empty() ? std::string("the built-in default scene") : run.scene;
+        const Scene scene = load_scene(run.scene, run.sets);
+        const std::string base = scene_base_text(scene);
         std::cout << "# every scene key, with its value in " << from
                   << (run.sets.empty() ? std::string() : " after " + std::to_string(run.sets.size()) + " --set override(s)") << "\n"
-                  << scene_to_toml(load_scene(run.scene, run.sets)) << std::endl;
+                  << (base.empty() ? std::string() : "# inherits " + base + "\n") << scene_to_toml(scene) << std::endl;
         return 0;
       }
       if (run.replicas >= 2) return replicas_command(g, run);
       return run_command(g, run);
+    }
+    if (show_cmd->parsed()) {
+      const Scene scene = load_scene(show.scene, show.sets);
+      const std::string base = scene_base_text(scene);
+      std::cout << "# The scene " << (show.scene.empty() ? std::string("the built-in default") : show.scene) << " resolves to"
+                << (show.sets.empty() ? std::string() : " after " + std::to_string(show.sets.size()) + " --set override(s)")
+                << (base.empty() ? std::string() : "; it inherits " + base) << ".\n"
+                << "# Each value's comment says where it came from; this text reads back as the same scene.\n"
+                << scene_to_toml_with_origins(scene) << std::flush;
+      return 0;
     }
     if (bench_cmd->parsed()) return bench_command(g, bench);
     if (sweep_cmd->parsed()) {

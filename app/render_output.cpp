@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "analysis/derived.h"
 #include "render/from_analysis.h"
@@ -15,11 +16,34 @@ render::RenderOptions render_options(const Scene& scene) {
   opt.png = scene.output.png;
   opt.mp4 = scene.output.movie;
   opt.fps = scene.output.movie_fps;
+  opt.crf = scene.output.movie_crf;
+  opt.preset = scene.output.movie_preset;
+  opt.movie_comment = movie_comment(scene);
   opt.spacetime_width_px = std::max(640, scene.output.frame_width_px);
   opt.spacetime_height_px = std::max(360, scene.output.frame_height_px);
   if (scene.render.zoom_m.size() == 4)
     opt.zoom = render::WindowM{scene.render.zoom_m[0], scene.render.zoom_m[1], scene.render.zoom_m[2], scene.render.zoom_m[3]};
   return opt;
+}
+
+double movie_simulated_s_per_movie_s(const Scene& scene) {
+  const auto& o = scene.output;
+  return o.frame_interval_s > 0 ? o.frame_interval_s * o.movie_fps : std::nan("");
+}
+
+std::string movie_comment(const Scene& scene) {
+  const auto& o = scene.output;
+  char b[320];
+  const double pace = movie_simulated_s_per_movie_s(scene);
+  if (std::isfinite(pace))
+    std::snprintf(b, sizeof b, "silo: 1 s of movie = %.4g s simulated (%.4gx real time): a frame every %.4g s simulated at %d frames/s",
+                  pace, pace, o.frame_interval_s, o.movie_fps);
+  else
+    std::snprintf(b, sizeof b, "silo: frames at output.frame_times_s only, %d frames/s: no even pace", o.movie_fps);
+  std::string c = b;
+  if (std::isfinite(pace) && !o.frame_times_s.empty())
+    c += "; with " + std::to_string(o.frame_times_s.size()) + " extra frame(s) at output.frame_times_s";
+  return c + "; scene " + scene.name;
 }
 
 double vy_range_m_per_s(const Scene& scene) {

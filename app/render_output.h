@@ -15,6 +15,11 @@ namespace silo::app {
 // The renderer's settings, colour range and labels for a scene (shared by `silo run` and `silo render`).
 render::RenderOptions render_options(const Scene& scene);
 double vy_range_m_per_s(const Scene& scene);
+// The movie's playback speed: simulated seconds per second of movie (output.frame_interval_s x
+// output.movie_fps; 20 fps at 0.1 s is 2 s a second, twice real time). NaN without periodic frames.
+double movie_simulated_s_per_movie_s(const Scene& scene);
+// The movie's comment metadata: that speed in words, and the scene's name.
+std::string movie_comment(const Scene& scene);
 render::FrameLabels scene_labels(const Scene& scene);
 
 // The fronts of both reports as drawn: the flow waves' fronts tagged "F" (a finished one only if its

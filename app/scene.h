@@ -1,6 +1,7 @@
 // Scene: everything a run needs, as read from a TOML scene file and --set options.
 // The physics lives in sim::SimConfig; the rest says what to measure, draw and store.
 #pragma once
+#include <map>
 #include <string>
 #include <vector>
 
@@ -15,7 +16,9 @@ struct OutputConfig {
   std::vector<double> frame_times_s;     // output.frame_times_s (extra frames at these simulated times)
   bool png = true;                       // output.png
   bool movie = true;                     // output.movie (H.264 MP4 through ffmpeg)
-  int movie_fps = 20;                    // output.movie_fps
+  int movie_fps = 20;                    // output.movie_fps (playback: frame_interval_s * movie_fps simulated s per movie s)
+  int movie_crf = 20;                    // output.movie_crf (x264 quality 0-51, lower = better)
+  std::string movie_preset = "veryfast"; // output.movie_preset (x264 speed preset)
   int frame_width_px = 1280;             // output.frame_width_px
   int frame_height_px = 720;             // output.frame_height_px
   bool store_frames = true;              // output.store_frames (positions and velocities in run.h5)
@@ -37,6 +40,14 @@ struct Scene {
   std::string name = "default";          // name
   std::string description;               // description
   std::string source = "(built-in default)";  // where it was read from (not a key)
+  // The scene a file inherits its unset keys from (not a key of the resolved scene): "default" (the
+  // built-in default scene; a file that names none), "paper", or the path of another scene file as
+  // the file wrote it. Empty for the built-in default itself and for a run's stored /scene.
+  std::string base;
+  bool base_named = false;               // the file named its base (base = "..."), not inherited by default
+  // Where each key's value came from, by full key name: "--set E=1e6", a file's path, "built-in default",
+  // "base paper", a run.h5 path. Errors and `silo scene show` name it.
+  std::map<std::string, std::string> origin;
   sim::SimConfig sim;
   OutputConfig output;
   RenderConfig render;

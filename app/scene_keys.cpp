@@ -10,6 +10,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "render/mp4_writer.h"
+
 namespace silo::app {
 // A text value as a TOML basic string that is also a JSON string: quotes, backslashes and control
 // characters escaped (\", \\, \n, \uXXXX; DEL too, which TOML forbids raw); bytes that are not UTF-8
@@ -176,6 +178,12 @@ SceneKey real_list(std::string name, std::string help, Ref ref) {
           [](const Scene&) { return std::nan(""); }};
 }
 
+std::vector<std::pair<std::string, std::string>> x264_preset_choices() {
+  std::vector<std::pair<std::string, std::string>> c;
+  for (const std::string& p : render::x264_presets()) c.emplace_back(p, p);
+  return c;
+}
+
 #define REF(expr) [](Scene& s) -> auto& { return s.expr; }
 
 std::vector<SceneKey> make_keys() {
@@ -223,7 +231,10 @@ std::vector<SceneKey> make_keys() {
       real_list("output.frame_times_s", "extra frames at these simulated times after opening, s", REF(output.frame_times_s)),
       boolean("output.png", "write PNG frames", REF(output.png)),
       boolean("output.movie", "write movie.mp4", REF(output.movie)),
-      integer("output.movie_fps", "movie frames per second", REF(output.movie_fps)),
+      integer("output.movie_fps", "movie frames per second (1 s of movie = frame_interval_s x movie_fps simulated s)", REF(output.movie_fps)),
+      integer("output.movie_crf", "movie quality, x264 CRF 0-51 (lower = better and larger; 18-23 typical)", REF(output.movie_crf)),
+      choice<std::string>("output.movie_preset", "x264 speed preset: slower ones give smaller files at the same quality",
+                          x264_preset_choices(), REF(output.movie_preset)),
       integer("output.frame_width_px", "frame width, px", REF(output.frame_width_px)),
       integer("output.frame_height_px", "frame height, px", REF(output.frame_height_px)),
       boolean("output.store_frames", "store frame positions and velocities in run.h5", REF(output.store_frames)),

@@ -40,6 +40,7 @@ Scene scene_from_attributes(const std::vector<store::Attribute>& attributes, con
       if (k->type == KeyType::Text || k->type == KeyType::Choice) text = "'" + unquote_text(text) + "'";
     }
     k->set(s, text);
+    s.origin[k->name] = source;  // a key an older file lacks keeps "built-in default"
   }
   s.source = source;
   return s;

@@ -11,6 +11,7 @@
 #include "analysis/derived.h"
 #include "analysis/json.h"
 #include "app/packing_cache.h"
+#include "app/render_output.h"
 #include "app/scene_keys.h"
 
 namespace silo::app {
@@ -28,6 +29,7 @@ nlohmann::json scene_json(const Scene& s) {
     else j[k.name] = nlohmann::json::parse(k.get(s));  // quoted text
   }
   j["source"] = s.source;
+  if (!s.base.empty()) j["base"] = s.base;
   return j;
 }
 
@@ -77,6 +79,12 @@ void write_summary(OutputDir& out, const RunRecord& r) {
   j["waves"] = analysis::to_json(r.waves.flow);
   j["waves_static"] = analysis::to_json(r.waves.static_front);
   j["frames_drawn"] = r.frames_drawn;
+  if (std::find(r.outputs.begin(), r.outputs.end(), "movie.mp4") != r.outputs.end())
+    j["movie"] = {{"fps", s.output.movie_fps},
+                  {"simulated_s_per_movie_s", number_or_null(movie_simulated_s_per_movie_s(s))},
+                  {"crf", s.output.movie_crf},
+                  {"preset", s.output.movie_preset},
+                  {"comment", movie_comment(s)}};
   if (r.render_draw_median_s > 0)
     j["render"] = {{"draw_median_s", r.render_draw_median_s},
                    {"png_encode_median_s", r.render_encode_median_s},

@@ -47,6 +47,12 @@ bool write_no_sigpipe(FILE* f, const void* data, std::size_t n) {
 
 }  // namespace
 
+const std::vector<std::string>& x264_presets() {
+  static const std::vector<std::string> p = {"ultrafast", "superfast", "veryfast", "faster", "fast",
+                                             "medium",    "slow",      "slower",   "veryslow", "placebo"};
+  return p;
+}
+
 std::string find_executable(const std::string& name) {
   if (name.find('/') != std::string::npos) return access(name.c_str(), X_OK) == 0 ? name : "";
   const char* path = std::getenv("PATH");
@@ -85,7 +91,9 @@ bool Mp4Writer::open(const std::string& path, int width_px, int height_px, const
   std::ostringstream cmd;
   cmd << shell_quote(exe) << " -hide_banner -loglevel error -y -f rawvideo -pix_fmt rgb24 -s " << width_px << "x"
       << height_px << " -r " << opt.fps << " -i - -c:v libx264 -preset " << shell_quote(opt.preset) << " -crf "
-      << opt.crf << " -threads " << opt.threads << " -pix_fmt yuv420p -movflags +faststart " << shell_quote(path) << " 2> "
+      << opt.crf << " -threads " << opt.threads << " -pix_fmt yuv420p -movflags +faststart ";
+  if (!opt.comment.empty()) cmd << "-metadata " << shell_quote("comment=" + opt.comment) << " ";
+  cmd << shell_quote(path) << " 2> "
       << shell_quote(log_path_);
   pipe_ = popen(cmd.str().c_str(), "w");
   if (!pipe_) {

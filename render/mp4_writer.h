@@ -1,10 +1,12 @@
 // Mp4Writer: H.264 MP4 through an ffmpeg child process fed raw RGB frames on a pipe:
-//   ffmpeg -f rawvideo -pix_fmt rgb24 -s WxH -r FPS -i - -c:v libx264 -pix_fmt yuv420p out.mp4
+//   ffmpeg -f rawvideo -pix_fmt rgb24 -s WxH -r FPS -i - -c:v libx264 -preset P -crf Q -pix_fmt yuv420p
+//          [-metadata comment=TEXT] out.mp4
 // (Debian's VTK has no vtkFFMPEGWriter, STACK.md finding 7.) close() waits for ffmpeg so the file is
 // complete and valid; the destructor closes too. ffmpeg's messages go to "<path>.log", kept on failure.
 #pragma once
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "render/image.h"
 
@@ -17,7 +19,11 @@ struct Mp4Options {
   std::string preset = "veryfast";   // x264 speed preset
   std::string ffmpeg = "ffmpeg";     // executable (searched in PATH unless it contains '/')
   int threads = 0;                   // x264 threads (0 = ffmpeg's choice; 1 keeps the encoder on one core)
+  std::string comment;               // the container's comment metadata (ffprobe format_tags=comment); "" = none
 };
+
+// x264's speed presets, fastest first (what Mp4Options::preset accepts).
+const std::vector<std::string>& x264_presets();
 
 // Full path of an executable found in PATH (or the name itself if it contains '/' and exists); "" if none.
 std::string find_executable(const std::string& name);

@@ -40,6 +40,8 @@ RunRenderSink::RunRenderSink(const std::string& out_dir, const RenderOptions& op
     Mp4Options mo;
     mo.fps = opt_.fps;
     mo.crf = opt_.crf;
+    mo.preset = opt_.preset;
+    mo.comment = opt_.movie_comment;
     mo.threads = opt_.encoder_threads;
     // Written as movie.partial.mp4 and renamed when it closes valid: no half-written movie.mp4.
     if (!mp4_->open((std::filesystem::path(out_dir_) / "movie.partial.mp4").string(), opt_.width_px, opt_.height_px, mo)) {

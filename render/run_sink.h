@@ -24,7 +24,9 @@ struct RenderOptions {
   bool png = true;                   // write PNG frames
   bool mp4 = true;                   // write movie.mp4
   double fps = 30.0;                 // movie frame rate
-  int crf = 20;                      // x264 quality
+  int crf = 20;                      // x264 quality (0-51, lower = better)
+  std::string preset = "veryfast";   // x264 speed preset (render/mp4_writer.h x264_presets())
+  std::string movie_comment;         // the movie's comment metadata (e.g. its playback speed); "" = none
   int encoder_threads = 1;           // x264 threads (1: the encoder stays off the simulation's cores; 0 = ffmpeg's choice)
   std::optional<WindowM> zoom;       // silo window (unset = the filled column)
   int spacetime_width_px = 1920;     // whole-run spacetime image size

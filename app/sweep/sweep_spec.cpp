@@ -102,11 +102,15 @@ SweepSpec read_sweep(const std::string& path) {
     s.axes.push_back(std::move(ax));
   }
   // Every point must be a valid scene before anything runs: the first bad one is named.
+  // Each override is named by where it is written in the sweep file.
   for (const SweepPoint& p : sweep_points(s)) {
-    std::vector<std::string> sets = s.sets;
-    for (const std::string& x : p.sets()) sets.push_back(x);
+    std::vector<SceneOverride> sets;
+    for (const std::string& x : s.sets) sets.push_back({x, path + " [sweep] set \"" + x + "\""});
+    const std::vector<std::string> axis_sets = p.sets();
+    for (std::size_t a = 0; a < axis_sets.size(); ++a)
+      sets.push_back({axis_sets[a], path + " [[axis]] " + p.values[a].first + " = " + number_text(p.values[a].second)});
     try {
-      (void)load_scene(s.scene, sets);
+      (void)load_scene_with(s.scene, sets);
     } catch (const std::exception& e) {
       throw bad(path, "point " + p.label + " is not a valid scene: " + e.what());
     }

@@ -10,6 +10,8 @@
 #include "sim/time_step.h"
 #include "app/scene_keys.h"
 
+#include <toml++/toml.h>
+
 namespace silo::app {
 namespace {
 
@@ -133,6 +135,113 @@ TEST(SceneFile, MissingFileIsNamed) {
 TEST(SceneFile, SetWithoutEqualsSignExplainsTheForm) {
   const std::string m = error_of([] { load_scene("", {"E"}); });
   EXPECT_NE(m.find("expected key=value"), std::string::npos) << m;
+}
+
+std::string write_scene(const std::string& name, const std::string& text) {
+  const std::string dir = ::testing::TempDir() + "/scene-bases";
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(SceneBase, APartialFileInheritsTheBuiltInDefaultScene) {
+  // A file with one key (it used to get the paper's 30,000 spheres in 63.1 x 700 m, the engine's
+  // defaults, while `silo run` without a file ran the 4000-sphere default scene).
+  const Scene s = parse_scene_text("[gravity]\ng = 2\n", "partial.toml");
+  const Scene d = load_scene("");
+  EXPECT_EQ(s.sim.count, 4000);
+  EXPECT_DOUBLE_EQ(s.sim.width_m, 30.0);
+  EXPECT_EQ(s.sim.dt_rule, d.sim.dt_rule);
+  EXPECT_DOUBLE_EQ(s.sim.gravity_g, 2.0);
+  EXPECT_EQ(s.base, "default");
+  EXPECT_FALSE(s.base_named);
+  EXPECT_EQ(s.origin.at("gravity.g"), "partial.toml");
+  EXPECT_EQ(s.origin.at("particles.count"), "built-in default");
+  EXPECT_NE(scene_base_text(s).find("the file names no base"), std::string::npos) << scene_base_text(s);
+}
+
+TEST(SceneBase, BasePaperIsThePapersScene) {
+  const Scene s = parse_scene_text("base = \"paper\"\n[gravity]\ng = 2\n", "partial.toml");
+  const Scene p = load_scene(std::string(SILO_SOURCE_DIR) + "/assets/scenes/paper.toml");
+  EXPECT_EQ(s.sim.count, 30000);
+  EXPECT_DOUBLE_EQ(s.sim.width_m, 63.1);
+  EXPECT_EQ(s.sim.dt_rule, sim::TimeStepRule::Fixed);
+  EXPECT_EQ(s.sim.precision, sim::Precision::Double);
+  EXPECT_DOUBLE_EQ(s.sim.gravity_g, 2.0);
+  EXPECT_TRUE(s.base_named);
+  EXPECT_EQ(s.origin.at("particles.count"), "base paper");
+  // Every key but the one the file sets is paper.toml's.
+  for (const auto& k : scene_keys())
+    if (k.name != "gravity.g") EXPECT_EQ(k.get(s), k.get(p)) << k.name;
+}
+
+TEST(SceneBase, ThePaperSceneDoesNotFollowTheDefaultScene) {
+  // assets/scenes/paper.toml inherits the default scene like any file; it sets every key that
+  // default.toml sets, so an edit of the default scene cannot change the paper's.
+  const toml::table d = toml::parse(builtin_default_scene_toml());
+  const toml::table p = toml::parse(builtin_paper_scene_toml());
+  for (const auto& [section, node] : d) {
+    if (const auto* t = node.as_table()) {
+      for (const auto& [key, value] : *t)
+        EXPECT_TRUE(p.at_path(std::string(section.str()) + "." + std::string(key.str()))) << section << "." << key;
+    } else {
+      EXPECT_TRUE(p.contains(section.str())) << section;
+    }
+  }
+}
+
+TEST(SceneBase, ABaseFileIsReadRelativeToTheFileThatNamesIt) {
+  write_scene("b.toml", "base = \"paper\"\n[particles]\ncount = 500\n");
+  const std::string a = write_scene("a.toml", "base = \"b.toml\"\n[gravity]\ng = 3\n");
+  const Scene s = load_scene(a);
+  EXPECT_EQ(s.sim.count, 500);
+  EXPECT_DOUBLE_EQ(s.sim.gravity_g, 3.0);
+  EXPECT_DOUBLE_EQ(s.sim.width_m, 63.1);  // b's base, the paper's
+  EXPECT_EQ(s.base, "b.toml");
+  EXPECT_NE(s.origin.at("particles.count").find("b.toml"), std::string::npos);
+  EXPECT_EQ(s.origin.at("silo.width_m"), "base paper");
+}
+
+TEST(SceneBase, ACycleOfBasesAndAnUnknownBaseAreRefused) {
+  write_scene("c1.toml", "base = \"c2.toml\"\n");
+  const std::string c2 = write_scene("c2.toml", "base = \"c1.toml\"\n");
+  EXPECT_NE(error_of([&] { load_scene(c2); }).find("a cycle of bases"), std::string::npos);
+  const std::string m = error_of([] { parse_scene_text("base = \"papper\"\n", "x.toml"); });
+  EXPECT_NE(m.find("x.toml: base = \"papper\": expected \"default\""), std::string::npos) << m;
+  const std::string n = error_of([] { parse_scene_text("base = 3\n", "x.toml"); });
+  EXPECT_NE(n.find("expected a string"), std::string::npos) << n;
+}
+
+TEST(SceneShow, TheShownSceneReadsBackAsTheSameScene) {
+  const std::string tiny = std::string(SILO_SOURCE_DIR) + "/tests/app/scenes/tiny.toml";
+  const Scene s = load_scene(tiny, {"G=2", "E=1e6", "output.frame_times_s=[0.1, 0.25]", "name=a\"b\\c", "render.zoom_m=[0,0,10,20]"});
+  const std::string shown = scene_to_toml_with_origins(s);
+  EXPECT_NO_THROW((void)toml::parse(shown)) << shown;
+  const Scene back = load_scene(write_scene("shown.toml", shown));
+  EXPECT_EQ(scene_to_toml(back), scene_to_toml(s));
+  // Each value says where it came from.
+  EXPECT_NE(shown.find("g = 2.0  # --set G=2\n"), std::string::npos) << shown;
+  EXPECT_NE(shown.find("count = 300  # " + tiny + "\n"), std::string::npos) << shown;
+  EXPECT_NE(shown.find("friction = 0.5  # base paper\n"), std::string::npos) << shown;
+  EXPECT_EQ(shown.rfind("base = \"paper\"\n", 0), 0u) << shown;
+  const std::string d = scene_to_toml_with_origins(load_scene(""));
+  EXPECT_NE(d.find("count = 4000  # built-in default\n"), std::string::npos) << d;
+  EXPECT_NE(d.find("dt_s = "), std::string::npos);
+  EXPECT_NE(d.find("# time.dt_rule = \"contact\" (built-in default)\n"), std::string::npos) << d;
+}
+
+TEST(SceneOrigin, AnErrorNamesTheSetTheFileOrTheBaseItCameFrom) {
+  std::string m = error_of([] { load_scene("", {"particles.youngs_modulus_pa=-1e5"}); });
+  EXPECT_EQ(m.rfind("--set particles.youngs_modulus_pa=-1e5: particles.youngs_modulus_pa = -100000: must be > 0 Pa", 0), 0u) << m;
+  const std::string f = write_scene("bad_e.toml", "[particles]\nyoungs_modulus_pa = -1e5\n");
+  m = error_of([&] { load_scene(f); });
+  EXPECT_EQ(m.rfind(f + ": particles.youngs_modulus_pa = -100000", 0), 0u) << m;
+  // An outlet wider than the silo: the outlet's own origin (here the default's) is named.
+  m = error_of([] { load_scene("", {"W=6"}); });
+  EXPECT_EQ(m.rfind("(built-in default): silo.outlet_width_m = 8", 0), 0u) << m;
+  m = error_of([] { load_scene("", {"output.movie_preset=quick"}); });
+  EXPECT_NE(m.find("--set output.movie_preset=quick: output.movie_preset = quick: expected one of \"ultrafast\""), std::string::npos) << m;
 }
 
 }  // namespace
