@@ -45,6 +45,7 @@ endif()
 if(TARGET silo)
   add_executable(test_app_cli scene_file_test.cpp cli_test.cpp cli_files_test.cpp accuracy_cli_test.cpp settle_cache_test.cpp sweep_test.cpp
                  golden_hash_test.cpp golden_run_test.cpp replicas_cli_test.cpp store_checksum_test.cpp full_disk_test.cpp
+                 cli_traps_test.cpp
                  ${PROJECT_SOURCE_DIR}/tests/render/image_compare.cpp)
   target_include_directories(test_app_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests/render)
   target_link_libraries(test_app_cli PRIVATE silo_app HDF5::HDF5 GTest::gtest_main)
@@ -86,6 +87,10 @@ if(TARGET silo_app)
   add_executable(test_app_sweep_fits sweep_fits_test.cpp)
   target_link_libraries(test_app_sweep_fits PRIVATE silo_app GTest::gtest_main)
   gtest_discover_tests(test_app_sweep_fits PROPERTIES LABELS app ENVIRONMENT "DISPLAY=" DISCOVERY_TIMEOUT 30)
+  # The settle's ETA from the KE's decay (app/settle_eta.h) on synthetic KE records.
+  add_executable(test_app_settle_eta settle_eta_test.cpp)
+  target_link_libraries(test_app_settle_eta PRIVATE silo_app GTest::gtest_main)
+  gtest_discover_tests(test_app_settle_eta PROPERTIES LABELS app DISCOVERY_TIMEOUT 30)
   # The replica statistics (app/replicas.h) on hand-computed numbers.
   add_executable(test_app_replicas replicas_stats_test.cpp)
   target_link_libraries(test_app_replicas PRIVATE silo_app GTest::gtest_main)
