@@ -39,6 +39,7 @@ add_library(silo_app STATIC
   cmd_gui.cpp
   cmd_render.cpp
   lammps_export.cpp
+  memory_budget.cpp
   output_dir.cpp
   packing_cache.cpp
   progress.cpp

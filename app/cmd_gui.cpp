@@ -20,6 +20,7 @@
 #include "analysis/discharge.h"
 #include "analysis/wave_tracker.h"
 #include "app/commands.h"
+#include "app/memory_budget.h"
 #include "app/pipeline/signals.h"
 #include "app/packing_cache.h"
 #include "app/render_output.h"
@@ -223,6 +224,7 @@ int gui_command(const GlobalOptions& g, const std::string& scene_path, const std
     return 1;
   }
   Scene scene = load_scene(scene_path, sets);
+  check_run_memory(scene, true);
   const std::vector<ScriptStep> steps = parse_script(script);  // a bad script is refused before anything starts
   Progress progress(g.quiet);
   // Ctrl-C or SIGTERM, in the settle or in the window, closes the window and ends as silo run does

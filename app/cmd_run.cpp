@@ -21,6 +21,7 @@
 #include "analysis/json.h"
 #include "analysis/packing.h"
 #include "app/commands.h"
+#include "app/memory_budget.h"
 #include "app/output_dir.h"
 #include "app/packing_cache.h"
 #include "app/run_consumer.h"
@@ -164,6 +165,8 @@ int run_command(const GlobalOptions& g, const RunOptions& o) {
   std::optional<ResumeState> resume;
   if (!o.resume.empty()) resume = read_resume(o);
   const Scene scene = resume ? resume->scene : load_scene(o.scene, o.sets);
+  // Refused before anything large is allocated (the trackers' rings grow with the height bins).
+  check_run_memory(scene, !o.no_render && (scene.output.png || scene.output.movie));
   OutputDir out(resume ? resume->dir : o.out);  // throws with the folder named if it cannot be written
   Progress progress(g.quiet);
   const auto wall0 = Clock::now();
@@ -244,6 +247,9 @@ int run_command(const GlobalOptions& g, const RunOptions& o) {
       const std::string n = f.path().filename().string();
       if (n.rfind("frame_", 0) == 0 && f.path().extension() == ".png") first_frame = std::max(first_frame, std::atoi(n.c_str() + 6) + 1);
     }
+  if (!resume)
+    if (const int stale = out.remove_earlier_frames(); stale > 0)
+      progress.message("removed " + std::to_string(stale) + " PNG frames of an earlier run from " + out.path() + "/frames");
   if (resume && !o.no_render) set_movie_aside(out.path());
   RenderOutput* renderer = add_render_sink(consumer, scene, out, o.no_render, progress, first_frame);
   if (resume) {

@@ -43,4 +43,16 @@ void write_text_atomically(const std::string& path, const std::string& text) {
   std::filesystem::rename(tmp, path);
 }
 
+int OutputDir::remove_earlier_frames() {
+  int removed = 0;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(path_ + "/frames", ec)) {
+    const std::string name = entry.path().filename().string();
+    const bool ours = name.rfind("frame_", 0) == 0 && name.size() > 10 && name.compare(name.size() - 4, 4, ".png") == 0;
+    std::error_code rm;
+    if (ours && std::filesystem::remove(entry.path(), rm)) ++removed;
+  }
+  return removed;
+}
+
 }  // namespace silo::app

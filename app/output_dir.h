@@ -15,6 +15,9 @@ class OutputDir {
   std::string final_path(const std::string& name) const { return path_ + "/" + name; }
   void commit_all();                                 // renames every registered file
   std::vector<std::string> committed_names() const { return names_; }
+  // Removes frames/frame_*.png left by an earlier run in this folder (a new run writes its own from
+  // frame_000000; fewer frames would leave the old ones beside them); returns how many.
+  int remove_earlier_frames();
 
  private:
   std::string path_;

@@ -8,7 +8,10 @@
 #include <sstream>
 
 #include <nlohmann/json.hpp>
+#include <signal.h>
 #include <unistd.h>
+
+#include <cerrno>
 
 #include "app/pipeline/signals.h"
 #include "sim/checkpoint_io.h"
@@ -75,6 +78,25 @@ void write_settle_record(const std::string& path, const sim::SettleResult& r) {
     if (!f) throw std::runtime_error("write failed: " + tmp);
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp + " to " + path);
+}
+
+int remove_orphaned_temporaries(const std::string& dir) {
+  // NAME.tmpPID is written by process PID and renamed when complete; one whose process is gone was
+  // left by a kill (the cache never otherwise forgets it).
+  int removed = 0;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    const auto at = name.rfind(".tmp");
+    if (at == std::string::npos || at + 4 >= name.size()) continue;
+    const std::string digits = name.substr(at + 4);
+    if (digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 9) continue;
+    const pid_t pid = static_cast<pid_t>(std::stol(digits));
+    if (pid > 0 && (::kill(pid, 0) == 0 || errno != ESRCH)) continue;  // alive (or not ours to judge)
+    std::error_code rm;
+    if (std::filesystem::remove(entry.path(), rm)) ++removed;
+  }
+  return removed;
 }
 
 bool read_settle_record(const std::string& path, sim::SettleResult& r) {
@@ -155,6 +177,7 @@ Prepared prepare_settled(const sim::SimConfig& cfg, Progress& progress, bool use
     if (use_cache) {
       std::error_code ec;
       std::filesystem::create_directories(dir, ec);
+      remove_orphaned_temporaries(dir);
       try {
         sim::write_checkpoint_binary(out.cache_file, out.engine->checkpoint());
         write_settle_record(record_file, out.settle);

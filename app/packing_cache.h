@@ -48,6 +48,9 @@ std::string settle_warning(const sim::SettleResult& r, const sim::SimConfig& cfg
 // The settle record next to a cached packing: <cache_file without .bin>.settle.json.
 std::string settle_record_path(const std::string& cache_file);
 void write_settle_record(const std::string& path, const sim::SettleResult& r);   // atomic; throws on failure
+// Removes DIR's NAME.tmpPID files whose process has gone (a killed settle's half-written cache entry);
+// returns how many.
+int remove_orphaned_temporaries(const std::string& dir);
 bool read_settle_record(const std::string& path, sim::SettleResult& r);          // false if absent or invalid
 
 // The settled engine for a scene, from the cache or by settling (and then caching) it.

@@ -51,24 +51,38 @@ std::string unknown_key_message(const std::string& key) {
   return m + "; `silo run --list-keys` lists every key";
 }
 
+// A value as a message shows it: long ones cut to their first 60 characters and their length.
+std::string shown(const std::string& value) {
+  if (value.size() <= 80) return value;
+  return value.substr(0, 60) + "... (" + std::to_string(value.size()) + " characters)";
+}
+
+// At most this many problems are listed (each unknown key costs a nearest-key search; 10^6 of them took
+// 33 s and printed 10^6 lines); the rest are counted.
+constexpr std::size_t kMaxListedErrors = 20;
+constexpr std::size_t kMaxNameChars = 200, kMaxDescriptionChars = 4000;
+
 void set_key(Scene& s, const std::string& key, const std::string& value, const std::string& where,
              std::vector<std::string>& errors) {
   const SceneKey* k = find_key(key);
   if (!k) {
-    errors.push_back(where + ": " + unknown_key_message(key));
+    errors.push_back(errors.size() < kMaxListedErrors ? where + ": " + unknown_key_message(key) : std::string());
     return;
   }
   try {
     k->set(s, value);
   } catch (const std::invalid_argument& e) {
-    errors.push_back(where + ": " + k->name + " = " + value + ": " + e.what());
+    errors.push_back(where + ": " + k->name + " = " + shown(value) + ": " + e.what());
   }
 }
 
 void throw_errors(const std::vector<std::string>& errors) {
   if (errors.empty()) return;
   std::string all;
-  for (const auto& e : errors) all += (all.empty() ? "" : "\n") + e;
+  for (std::size_t i = 0; i < errors.size() && i < kMaxListedErrors; ++i) all += (all.empty() ? "" : "\n") + errors[i];
+  if (errors.size() > kMaxListedErrors)
+    all += "\n... and " + std::to_string(errors.size() - kMaxListedErrors) + " more problems (" +
+           std::to_string(errors.size()) + " in all)";
   throw SceneError(all);
 }
 
@@ -109,8 +123,13 @@ void validate_scene(const Scene& s) {
   for (const auto& issue : sim::validate(s.sim))
     errors.push_back(s.source + ": " + issue.key + " = " + issue.value + ": " + issue.message);
   auto bad = [&](const std::string& key, const std::string& what) {
-    errors.push_back(s.source + ": " + key + " = " + find_key(key)->get(s) + ": " + what);
+    errors.push_back(s.source + ": " + key + " = " + shown(find_key(key)->get(s)) + ": " + what);
   };
+  // Text is drawn in every frame's header and written into every output: a 10 MB name rendered for
+  // 120 s at 8.7 GB before this limit.
+  if (s.name.size() > kMaxNameChars) bad("name", "at most " + std::to_string(kMaxNameChars) + " characters");
+  if (s.description.size() > kMaxDescriptionChars)
+    bad("description", "at most " + std::to_string(kMaxDescriptionChars) + " characters");
   const auto& o = s.output;
   if (!(o.bin_height_m > 0) || o.bin_height_m > s.sim.height_m) bad("output.bin_height_m", "must be > 0 m and at most the silo height");
   if (!(o.sample_interval_s >= 0)) bad("output.sample_interval_s", "must be >= 0 s (0 = chosen from c0)");

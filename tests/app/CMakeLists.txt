@@ -44,7 +44,7 @@ endif()
 # the silo binary on a tiny scene (tests/app/scenes/tiny.toml, a few seconds each).
 if(TARGET silo)
   add_executable(test_app_cli scene_file_test.cpp cli_test.cpp cli_files_test.cpp accuracy_cli_test.cpp settle_cache_test.cpp sweep_test.cpp
-                 golden_hash_test.cpp golden_run_test.cpp replicas_cli_test.cpp store_checksum_test.cpp full_disk_test.cpp
+                 golden_hash_test.cpp golden_run_test.cpp replicas_cli_test.cpp store_checksum_test.cpp full_disk_test.cpp limits_test.cpp
                  ${PROJECT_SOURCE_DIR}/tests/render/image_compare.cpp)
   target_include_directories(test_app_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests/render)
   target_link_libraries(test_app_cli PRIVATE silo_app HDF5::HDF5 GTest::gtest_main)
