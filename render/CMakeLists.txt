@@ -20,6 +20,7 @@ add_library(silo_render STATIC
   frame_renderer.cpp
   png_io.cpp
   mp4_writer.cpp
+  close_on_exec.cpp
   run_sink.cpp
   scatter_plot.cpp
   chart_png.cpp)

@@ -1,5 +1,7 @@
 #include "render/mp4_writer.h"
 
+#include "render/close_on_exec.h"
+
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -87,6 +89,7 @@ bool Mp4Writer::open(const std::string& path, int width_px, int height_px, const
       << height_px << " -r " << opt.fps << " -i - -c:v libx264 -preset " << shell_quote(opt.preset) << " -crf "
       << opt.crf << " -threads " << opt.threads << " -pix_fmt yuv420p -movflags +faststart " << shell_quote(path) << " 2> "
       << shell_quote(log_path_);
+  mark_descriptors_close_on_exec();  // ffmpeg gets its pipe and stdio, not run.h5 (render/close_on_exec.h)
   pipe_ = popen(cmd.str().c_str(), "w");
   if (!pipe_) {
     error_ = "Mp4Writer: cannot start ffmpeg: " + std::string(std::strerror(errno));

@@ -85,6 +85,36 @@ TEST(Mp4, MissingFfmpegAndOddSizesAreReportedClearly) {
   EXPECT_NE(w.error().find("even"), std::string::npos) << w.error();
 }
 
+// ffmpeg inherited every descriptor of the run, run.h5's among them (issue 15). A stand-in encoder
+// lists the descriptors it was given; a file the parent holds open must not be among them.
+TEST(Mp4, TheEncoderInheritsOnlyItsPipeAndStdio) {
+  const fs::path dir = out_dir("mp4_fds");
+  const fs::path held = dir / "held_open.h5", listing = dir / "fds.txt", fake = dir / "fake_ffmpeg.sh";
+  {
+    std::FILE* f = std::fopen(fake.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fprintf(f, "#!/bin/sh\nls -l /proc/$$/fd > '%s'\ncat > /dev/null\n", listing.c_str());
+    std::fclose(f);
+    fs::permissions(fake, fs::perms::owner_all);
+  }
+  std::FILE* open_file = std::fopen(held.c_str(), "w");  // opened without close-on-exec, as HDF5 does
+  ASSERT_NE(open_file, nullptr);
+  Mp4Writer w;
+  Mp4Options opt;
+  opt.ffmpeg = fake.string();
+  ASSERT_TRUE(w.open((dir / "movie.mp4").string(), 16, 16, opt)) << w.error();
+  EXPECT_TRUE(w.close()) << w.error();
+  std::fclose(open_file);
+  std::FILE* l = std::fopen(listing.c_str(), "r");
+  ASSERT_NE(l, nullptr);
+  std::string text;
+  char buf[512];
+  while (std::fgets(buf, sizeof buf, l)) text += buf;
+  std::fclose(l);
+  EXPECT_NE(text.find("pipe:"), std::string::npos) << "the listing should show the encoder's stdin pipe:\n" << text;
+  EXPECT_EQ(text.find("held_open.h5"), std::string::npos) << "the encoder inherited the parent's file:\n" << text;
+}
+
 TEST(SpacetimeImage, WholeRunPngIsWritten) {
   FrameInput in;
   demo::make_synthetic_scene(&in, 300, 4.0, 0.05);
