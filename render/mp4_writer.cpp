@@ -1,5 +1,7 @@
 #include "render/mp4_writer.h"
 
+#include "render/close_on_exec.h"
+
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -95,6 +97,7 @@ bool Mp4Writer::open(const std::string& path, int width_px, int height_px, const
   if (!opt.comment.empty()) cmd << "-metadata " << shell_quote("comment=" + opt.comment) << " ";
   cmd << shell_quote(path) << " 2> "
       << shell_quote(log_path_);
+  mark_descriptors_close_on_exec();  // ffmpeg gets its pipe and stdio, not run.h5 (render/close_on_exec.h)
   pipe_ = popen(cmd.str().c_str(), "w");
   if (!pipe_) {
     error_ = "Mp4Writer: cannot start ffmpeg: " + std::string(std::strerror(errno));
