@@ -56,7 +56,7 @@ Scene analysis_scene(const store::StoreReader& reader, const AnalyzeOptions& o, 
   };
   const auto attributes = reader.read_scene_attributes();
   const bool has_scene = !attributes.empty() && reader.written_by_silo();
-  Scene scene = has_scene ? scene_from_attributes(attributes, o.file) : load_scene("");
+  Scene scene = has_scene ? scene_from_store(reader, o.file) : load_scene("");
   std::string assumed;
   if (std::isfinite(o.outlet_width_m)) {
     if (has_scene && scene.sim.outlet_width_m != o.outlet_width_m)

@@ -24,7 +24,7 @@ int render_command(const GlobalOptions& g, const std::string& file, const std::s
                    const std::vector<std::string>& sets) {
   store::StoreReader reader(file);
   if (!reader.written_by_silo()) throw std::runtime_error(file + ": not a silo run file (no /scene written by silo); nothing to render");
-  Scene scene = scene_from_attributes(reader.read_scene_attributes(), file);
+  Scene scene = scene_from_store(reader, file);
   // How to draw may change (frame size, panel, colour range, movie or not); what was simulated may not.
   for (const std::string& set : sets) {
     const std::string key = resolve_alias(set.substr(0, set.find('=')));

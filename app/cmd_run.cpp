@@ -140,7 +140,7 @@ ResumeState read_resume(const RunOptions& o) {
   }
   store::StoreReader reader(o.resume);
   if (!reader.has_checkpoint()) throw std::runtime_error(o.resume + ": no /checkpoint to resume from");
-  r.scene = scene_from_attributes(reader.read_scene_attributes(), o.resume);
+  r.scene = scene_from_store(reader, o.resume);
   for (const auto& set : o.sets) apply_override(r.scene, set);
   validate_scene(r.scene);
   r.checkpoint = reader.read_checkpoint();

@@ -1,6 +1,9 @@
 #include "app/store_output.h"
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
+#include <cstdio>
 
 #include "app/scene_file.h"
 #include "app/scene_keys.h"
@@ -9,40 +12,56 @@
 
 namespace silo::app {
 
-// Every scene key as a /scene attribute: numbers as float64 or int64, the rest as TOML text.
 std::vector<store::Attribute> scene_attributes(const Scene& s) {
   std::vector<store::Attribute> a;
   for (const auto& k : scene_keys()) {
     if (k.type == KeyType::Real) a.push_back({k.name, k.number(s)});
     else if (k.type == KeyType::Integer || k.type == KeyType::Boolean)
       a.push_back({k.name, static_cast<std::int64_t>(k.number(s))});
-    else a.push_back({k.name, k.get(s)});
+    else if (k.type == KeyType::RealList) a.push_back({k.name, nlohmann::json::parse(k.get(s)).get<std::vector<double>>()});
+    else a.push_back({k.name, unquote_text(k.get(s))});  // get() gives TOML text ("\"default\""): store the text itself
   }
   return a;
 }
 
-Scene scene_from_attributes(const std::vector<store::Attribute>& attributes, const std::string& source) {
+Scene scene_from_attributes(const std::vector<store::Attribute>& attributes, const std::string& source, SceneText mode) {
   Scene s = load_scene("");
+  auto number_text = [](double d) {
+    char b[64];
+    std::snprintf(b, sizeof b, "%.17g", d);
+    return std::string(b);
+  };
   for (const auto& a : attributes) {
     const SceneKey* k = find_key(a.key);
     if (!k) continue;  // a key of another version: ignored
     std::string text;
     if (auto d = std::get_if<double>(&a.value)) {
-      char b[64];
-      std::snprintf(b, sizeof b, "%.17g", *d);
-      text = b;
+      text = number_text(*d);
     } else if (auto i = std::get_if<std::int64_t>(&a.value)) {
       text = k->type == KeyType::Boolean ? (*i ? "true" : "false") : std::to_string(*i);
+    } else if (auto list = std::get_if<std::vector<double>>(&a.value)) {
+      if (k->type != KeyType::RealList && list->size() == 1) {
+        text = number_text((*list)[0]);  // a foreign file's one-element array for a number
+      } else {
+        for (double v : *list) text += (text.empty() ? "" : ", ") + number_text(v);
+        text = "[" + text + "]";
+      }
     } else {
       text = std::get<std::string>(a.value);
-      // Text and choices are stored as quoted TOML strings (quote_text); the setter's own unquoting
-      // (for --set values, which take no escapes) strips exactly one pair of outer quotes.
-      if (k->type == KeyType::Text || k->type == KeyType::Choice) text = "'" + unquote_text(text) + "'";
+      // Old files store text and choices as quoted TOML strings (quote_text): decode them. Either way the
+      // setter strips one pair of outer quotes (for --set values), so hand it the text in a pair of its own.
+      if (k->type == KeyType::Text || k->type == KeyType::Choice)
+        text = "'" + (mode == SceneText::QuotedToml ? unquote_text(text) : text) + "'";
     }
     k->set(s, text);
   }
   s.source = source;
   return s;
+}
+
+Scene scene_from_store(const store::StoreReader& reader, const std::string& source) {
+  return scene_from_attributes(reader.read_scene_attributes(), source,
+                               reader.scene_text_is_quoted() ? SceneText::QuotedToml : SceneText::Plain);
 }
 
 StoreOutput::StoreOutput(const Scene& scene, OutputDir& out, std::vector<double> heights_m)

@@ -8,12 +8,22 @@
 
 #include "app/output_dir.h"
 #include "app/run_consumer.h"
+#include "app/store/store_reader.h"
 #include "app/store/store_writer.h"
 
 namespace silo::app {
 
+// Every scene key as a /scene attribute: reals float64, integers and booleans int64, text and choices
+// as their plain text ("default"), lists as 1-D float64 arrays.
 std::vector<store::Attribute> scene_attributes(const Scene& scene);
-Scene scene_from_attributes(const std::vector<store::Attribute>& attributes, const std::string& source);
+// How /scene stores text: Plain (silo-run-2 and foreign files) or QuotedToml (silo-run-1: '"default"',
+// lists as '[0.1, 0.2]').
+enum class SceneText { Plain, QuotedToml };
+// The scene of those attributes (keys of other versions are ignored; missing ones keep the defaults).
+Scene scene_from_attributes(const std::vector<store::Attribute>& attributes, const std::string& source,
+                            SceneText text = SceneText::Plain);
+// The scene of a run file's /scene, in whichever way that file stores text (silo analyze, render, --resume).
+Scene scene_from_store(const store::StoreReader& reader, const std::string& source);
 
 class StoreOutput : public FrameSink {
  public:

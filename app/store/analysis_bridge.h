@@ -83,17 +83,18 @@ inline std::pair<std::vector<WaveFrontRecord>, WaveSummaryRecord> wave_records(c
   s.frequency_err_hz = report.frequency_hz.error;
   s.wavelength_m = report.wavelength_m.value;
   s.wavelength_err_m = report.wavelength_m.error;
-  auto measured = [&s](const char* name, const analysis::Measured& m) {
-    s.extra.push_back({std::string(name), m.value});
-    s.extra.push_back({std::string(name) + "_err", m.error});
+  // Named as in summary.json (analysis::put_measured): <name>_<unit> and <name>_err_<unit>.
+  auto measured = [&s](const std::string& name, const std::string& unit, const analysis::Measured& m) {
+    s.extra.push_back({name + "_" + unit, m.value});
+    s.extra.push_back({name + "_err_" + unit, m.error});
   };
-  measured("front_speed_m_per_s", report.front_speed_m_per_s);
-  measured("slant_stack_speed_m_per_s", report.slant_stack_speed_m_per_s);
-  measured("lag_speed_m_per_s", report.lag_speed_m_per_s);
-  if (report.kind == "static_front") measured("first_arrival_speed_m_per_s", report.first_arrival_speed_m_per_s);
-  measured("passage_frequency_hz", report.passage_frequency_hz);
-  measured("spectral_frequency_hz", report.spectral_frequency_hz);
-  measured("spacing_wavelength_m", report.spacing_wavelength_m);
+  measured("front_speed", "m_per_s", report.front_speed_m_per_s);
+  measured("slant_stack_speed", "m_per_s", report.slant_stack_speed_m_per_s);
+  measured("lag_speed", "m_per_s", report.lag_speed_m_per_s);
+  if (report.kind == "static_front") measured("first_arrival_speed", "m_per_s", report.first_arrival_speed_m_per_s);
+  measured("passage_frequency", "hz", report.passage_frequency_hz);
+  measured("spectral_frequency", "hz", report.spectral_frequency_hz);
+  measured("spacing_wavelength", "m", report.spacing_wavelength_m);
   s.extra.push_back({"estimators_agree", std::int64_t{report.estimators_agree ? 1 : 0}});
   s.extra.push_back({"kind", report.kind});
   s.extra.push_back({"n_fronts", std::int64_t{report.n_fronts}});
@@ -101,6 +102,16 @@ inline std::pair<std::vector<WaveFrontRecord>, WaveSummaryRecord> wave_records(c
   s.extra.push_back({"n_columns", report.n_columns});
   s.extra.push_back({"sample_interval_s", report.sample_interval_s});
   s.extra.push_back({"bin_height_m", report.bin_height_m});
+  // The rest of summary.json's scalar numbers, under the same names.
+  s.extra.push_back({"max_trackable_speed_m_per_s", report.max_trackable_speed_m_per_s});
+  s.extra.push_back({"n_fronts_positive", std::int64_t{report.n_fronts_positive}});
+  s.extra.push_back({"n_fronts_negative", std::int64_t{report.n_fronts_negative}});
+  s.extra.push_back({"speed_over_c0", report.speed_over_c0});
+  s.extra.push_back({"reference_height_m", report.reference_height_m});
+  s.extra.push_back({"n_detections", report.n_detections});
+  s.extra.push_back({"n_orphan_strong_detections", report.n_orphan_strong_detections});
+  if (report.kind == "static_front") s.extra.push_back({"first_arrival_heights", report.first_arrival_heights});
+  if (report.kind == "flow") s.extra.push_back({"beam_reference_heights", std::int64_t{report.beam_reference_heights}});
   return {std::move(fronts), std::move(s)};
 }
 

@@ -1,4 +1,5 @@
-// Attribute: one (key, value) pair of the /scene group (and of /waves), value double, int64 or string.
+// Attribute: one (key, value) pair of the /scene group (and of /waves), value double, int64, string or a
+// list of doubles (a 1-D float64 attribute, e.g. the scene's render.zoom_m).
 #pragma once
 #include <cstdint>
 #include <string>
@@ -7,10 +8,11 @@
 
 namespace silo::store {
 
-/// A scalar attribute value: HDF5 float64, int64 or variable-length UTF-8 string.
-using AttributeValue = std::variant<double, std::int64_t, std::string>;
+/// An attribute value: HDF5 scalar float64, int64 or variable-length UTF-8 string, or a 1-D float64 array
+/// (any length, also 0 or 1: only a scalar dataspace reads back as a scalar).
+using AttributeValue = std::variant<double, std::int64_t, std::string, std::vector<double>>;
 
-/// One named scalar attribute.
+/// One named attribute.
 struct Attribute {
   std::string key;       ///< attribute name, e.g. "particles.youngs_modulus_pa" (must not contain '/')
   AttributeValue value;  ///< its value

@@ -1,6 +1,8 @@
 #include "app/store/h5_util.h"
 #include "app/store/library.h"
 
+#include <hdf5_hl.h>
+
 #include <algorithm>
 #include <sstream>
 
@@ -127,12 +129,21 @@ Handle utf8_string_type() {
   return type;
 }
 
-// Read a scalar (or one-element) attribute into an AttributeValue; nullopt for other shapes/types.
+// Read an attribute into an AttributeValue: a scalar number or string (or a one-element array of
+// rank >= 2, or a one-element string array: foreign files write those for scalars), or a rank-1
+// numeric array of any length as a list of doubles; nullopt for other shapes and types.
 std::optional<AttributeValue> read_attribute_value(hid_t attr) {
   Handle space = check(H5Aget_space(attr), "H5Aget_space");
-  if (H5Sget_simple_extent_npoints(space.get()) != 1) return std::nullopt;
   Handle type = check(H5Aget_type(attr), "H5Aget_type");
-  switch (H5Tget_class(type.get())) {
+  const H5T_class_t type_class = H5Tget_class(type.get());
+  const bool numeric = type_class == H5T_FLOAT || type_class == H5T_INTEGER;
+  if (H5Sget_simple_extent_type(space.get()) == H5S_SIMPLE && H5Sget_simple_extent_ndims(space.get()) == 1 && numeric) {
+    std::vector<double> values(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space.get())));
+    if (!values.empty()) check(H5Aread(attr, H5T_NATIVE_DOUBLE, values.data()), "H5Aread");
+    return values;
+  }
+  if (H5Sget_simple_extent_npoints(space.get()) != 1) return std::nullopt;
+  switch (type_class) {
     case H5T_FLOAT: {
       double v = 0.0;
       check(H5Aread(attr, H5T_NATIVE_DOUBLE, &v), "H5Aread");
@@ -192,6 +203,13 @@ void write_attribute(hid_t object, const Attribute& attribute) {
   } else if (const std::int64_t* i = std::get_if<std::int64_t>(&attribute.value)) {
     Handle attr = check(H5Acreate2(object, name, H5T_STD_I64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT), context);
     check(H5Awrite(attr.get(), H5T_NATIVE_INT64, i), context);
+  } else if (const std::vector<double>* list = std::get_if<std::vector<double>>(&attribute.value)) {
+    // A 1-D float64 array; an empty list is a zero-length array (h5py reads it as an empty numpy array).
+    const hsize_t n = list->size();
+    Handle vector_space = check(H5Screate_simple(1, &n, nullptr), context);
+    Handle attr =
+        check(H5Acreate2(object, name, H5T_IEEE_F64LE, vector_space.get(), H5P_DEFAULT, H5P_DEFAULT), context);
+    if (n > 0) check(H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, list->data()), context);
   } else {
     const std::string& s = std::get<std::string>(attribute.value);
     Handle type = utf8_string_type();
@@ -199,6 +217,18 @@ void write_attribute(hid_t object, const Attribute& attribute) {
     const char* text = s.c_str();
     check(H5Awrite(attr.get(), type.get(), &text), context);
   }
+}
+
+void write_fixed_string_attribute(hid_t object, const char* name, const std::string& text) {
+  const std::string context = std::string("cannot write attribute ") + name;
+  if (H5Aexists(object, name) > 0) check(H5Adelete(object, name), context);
+  Handle type = check(H5Tcopy(H5T_C_S1), "H5Tcopy");
+  check(H5Tset_size(type.get(), text.size() + 1), context);  // with the terminating NUL
+  check(H5Tset_strpad(type.get(), H5T_STR_NULLTERM), context);
+  check(H5Tset_cset(type.get(), H5T_CSET_UTF8), context);
+  Handle space = check(H5Screate(H5S_SCALAR), "H5Screate");
+  Handle attr = check(H5Acreate2(object, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), context);
+  check(H5Awrite(attr.get(), type.get(), text.c_str()), context);
 }
 
 std::vector<Attribute> read_attributes(hid_t object) {
@@ -217,8 +247,8 @@ std::optional<AttributeValue> read_attribute(hid_t object, const std::string& na
   return read_attribute_value(attr.get());
 }
 
-void write_vector(hid_t parent, const std::string& name, hid_t mem_type, hid_t file_type, const void* data,
-                  std::size_t count, int deflate_level) {
+Handle write_vector(hid_t parent, const std::string& name, hid_t mem_type, hid_t file_type, const void* data,
+                    std::size_t count, int deflate_level) {
   const hsize_t dims[1] = {count};
   Handle space = check(H5Screate_simple(1, dims, nullptr), "H5Screate_simple");
   Handle dcpl = check(H5Pcreate(H5P_DATASET_CREATE), "H5Pcreate");
@@ -238,6 +268,15 @@ void write_vector(hid_t parent, const std::string& name, hid_t mem_type, hid_t f
   Handle dataset =
       check(H5Dcreate2(parent, name.c_str(), file_type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT), context);
   if (count > 0) check(H5Dwrite(dataset.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), context);
+  return dataset;
+}
+
+void make_dimension_scale(hid_t dataset, const char* name) {
+  check(H5DSset_scale(dataset, name), std::string("cannot make a dimension scale of ") + name);
+}
+
+void attach_dimension_scale(hid_t dataset, hid_t scale, unsigned dim) {
+  check(H5DSattach_scale(dataset, scale, dim), "cannot attach a dimension scale to dimension " + std::to_string(dim));
 }
 
 std::vector<hsize_t> shape(hid_t dataset) {

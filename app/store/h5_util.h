@@ -72,22 +72,33 @@ Handle ensure_group(hid_t file, const std::string& path);
 
 /// Write a scalar attribute, replacing one of the same name.
 void write_attribute(hid_t object, const Attribute& attribute);
+/// Write a scalar fixed-length UTF-8 string attribute (null-terminated; "" is one NUL byte), replacing one
+/// of the same name. h5py reads it as bytes, netCDF-4 readers (xarray) as text.
+void write_fixed_string_attribute(hid_t object, const char* name, const std::string& text);
 /// Read every scalar numeric or string attribute of an object (others are skipped), in name order.
 std::vector<Attribute> read_attributes(hid_t object);
 /// Read one scalar attribute, or nullopt if absent or not scalar.
 std::optional<AttributeValue> read_attribute(hid_t object, const std::string& name);
 
 /// Create a 1D dataset holding `count` elements from `data` (memory type `mem_type`, file type `file_type`).
-/// deflate_level >= 1: chunked with shuffle + deflate; otherwise contiguous.
-void write_vector(hid_t parent, const std::string& name, hid_t mem_type, hid_t file_type, const void* data,
+/// deflate_level >= 1: chunked with shuffle + deflate; otherwise contiguous. Returns the open dataset.
+Handle write_vector(hid_t parent, const std::string& name, hid_t mem_type, hid_t file_type, const void* data,
                   std::size_t count, int deflate_level);
 
 /// Typed convenience for write_vector.
 template <class T>
-void write_vector(hid_t parent, const std::string& name, std::span<const T> data, hid_t file_type,
-                  int deflate_level) {
-  write_vector(parent, name, native_type<T>(), file_type, data.data(), data.size(), deflate_level);
+Handle write_vector(hid_t parent, const std::string& name, std::span<const T> data, hid_t file_type,
+                    int deflate_level) {
+  return write_vector(parent, name, native_type<T>(), file_type, data.data(), data.size(), deflate_level);
 }
+
+/// Make `dataset` an HDF5 dimension scale (H5DSset_scale) named `name`. netCDF-4 readers (xarray's
+/// h5netcdf and netcdf4 engines) take the dimension's name from the dataset's own name, so pass that.
+void make_dimension_scale(hid_t dataset, const char* name);
+/// Attach dimension scale `scale` to dimension `dim` of `dataset` (H5DSattach_scale). The attachment
+/// is two attributes (DIMENSION_LIST on the dataset, REFERENCE_LIST on the scale) written once; they
+/// stay valid when either dataset is extended or cut back with H5Dset_extent.
+void attach_dimension_scale(hid_t dataset, hid_t scale, unsigned dim);
 
 /// Shape of a dataset (one entry per dimension).
 std::vector<hsize_t> shape(hid_t dataset);

@@ -21,7 +21,10 @@ inline constexpr const char* kCheckpoint = "/checkpoint";          ///< replaced
 inline constexpr int kFrameNameDigits = 6;                         ///< /frames/000042
 
 /// Root attribute naming the layout version, so readers can tell our files from foreign ones.
+/// silo-run-2 (since issue 14): /scene text values are plain ("default"), lists are float64 arrays.
+/// silo-run-1: they were TOML text ("\"default\"", "[]"); StoreReader::scene_text_is_quoted() says which.
 inline constexpr const char* kFormatAttribute = "silo_format";
-inline constexpr const char* kFormatValue = "silo-run-1";
+inline constexpr const char* kFormatValue = "silo-run-2";
+inline constexpr const char* kFormatValueQuotedScene = "silo-run-1";
 
 }  // namespace silo::store::layout

@@ -32,8 +32,10 @@ herr_t collect_link(hid_t, const char* name, const H5L_info_t*, void* out) {
   return 0;
 }
 
+// A number attribute's value; a one-element list (a foreign file's 1-element array) counts as a number.
 double number_or(const std::optional<AttributeValue>& v, double fallback) {
   if (!v) return fallback;
+  if (const std::vector<double>* l = std::get_if<std::vector<double>>(&*v)) return l->size() == 1 ? (*l)[0] : fallback;
   if (const double* d = std::get_if<double>(&*v)) return *d;
   if (const std::int64_t* i = std::get_if<std::int64_t>(&*v)) return static_cast<double>(*i);
   return fallback;
@@ -43,7 +45,23 @@ std::int64_t integer_or(const std::optional<AttributeValue>& v, std::int64_t fal
   if (!v) return fallback;
   if (const std::int64_t* i = std::get_if<std::int64_t>(&*v)) return *i;
   if (const double* d = std::get_if<double>(&*v)) return static_cast<std::int64_t>(*d);
+  if (const std::vector<double>* l = std::get_if<std::vector<double>>(&*v))
+    return l->size() == 1 ? static_cast<std::int64_t>((*l)[0]) : fallback;
   return fallback;
+}
+
+// An error name of a file written before issue 14, "<name>_<unit>_err" (front_speed_m_per_s_err), as
+// summary.json spells it, "<name>_err_<unit>" (front_speed_err_m_per_s); other names unchanged.
+std::string json_wave_name(const std::string& key) {
+  const std::string err = "_err";
+  if (key.size() <= err.size() || key.compare(key.size() - err.size(), err.size(), err) != 0) return key;
+  const std::string base = key.substr(0, key.size() - err.size());
+  for (const char* unit : {"_m_per_s", "_hz", "_m"}) {
+    const std::string u = unit;
+    if (base.size() > u.size() && base.compare(base.size() - u.size(), u.size(), u) == 0)
+      return base.substr(0, base.size() - u.size()) + err + u;
+  }
+  return key;
 }
 
 }  // namespace
@@ -72,12 +90,16 @@ struct StoreReader::Impl {
     const std::vector<std::int64_t> id = vec<std::int64_t>(f + "/id");
     const long long n = static_cast<long long>(id.size());
     auto reals = [&](const char* field) { return vec<double>(f + "/" + field, n); };
+    // The final report's fronts are named as in summary.json (death_*); live fronts, and the final
+    // fronts of files before issue 14, say end_*.
+    const bool death = h5::exists(file.get(), f + "/death_time_s");
     auto ints = [&](const char* field) {
       return h5::exists(file.get(), f + "/" + field) ? vec<std::int64_t>(f + "/" + field, n)
                                                      : std::vector<std::int64_t>(static_cast<std::size_t>(n), 0);
     };
     const auto bt = reals("birth_time_s"), bh = reals("birth_height_m"), sp = reals("speed_m_per_s"),
-               se = reals("speed_err_m_per_s"), et = reals("end_time_s"), eh = reals("end_height_m"),
+               se = reals("speed_err_m_per_s"), et = reals(death ? "death_time_s" : "end_time_s"),
+               eh = reals(death ? "death_height_m" : "end_height_m"),
                am = reals("amplitude_m_per_s");
     const auto po = ints("polarity"), np = ints("n_points"), kd = ints("kind");
     for (long long k = 0; k < n; ++k)
@@ -132,6 +154,15 @@ bool StoreReader::written_by_silo() const {
   h5::silence_errors();
   return h5::read_attribute(impl_->file.get(), layout::kFormatAttribute).has_value();
 }
+
+std::string StoreReader::format() const {
+  h5::silence_errors();
+  const std::optional<AttributeValue> v = h5::read_attribute(impl_->file.get(), layout::kFormatAttribute);
+  const std::string* text = v ? std::get_if<std::string>(&*v) : nullptr;
+  return text ? *text : std::string();
+}
+
+bool StoreReader::scene_text_is_quoted() const { return format() == layout::kFormatValueQuotedScene; }
 
 bool StoreReader::has_spacetime() const {
   h5::silence_errors();
@@ -339,6 +370,7 @@ std::optional<WavesRecord> StoreReader::read_waves(const std::string& group) con
   Handle g = m.open_group(group.c_str(), "a group of wave results");
   WaveSummaryRecord& s = out.summary;
   for (Attribute& a : h5::read_attributes(g.get())) {
+    a.key = json_wave_name(a.key);
     const std::optional<AttributeValue> v = a.value;
     if (a.key == "speed_m_per_s") s.speed_m_per_s = number_or(v, s.speed_m_per_s);
     else if (a.key == "speed_err_m_per_s") s.speed_err_m_per_s = number_or(v, s.speed_err_m_per_s);

@@ -34,6 +34,12 @@ class StoreReader {
 
   /// True if the root has attribute silo_format (written by StoreWriter).
   bool written_by_silo() const;
+  /// The root attribute silo_format ("silo-run-2", "silo-run-1"), or "" for a foreign file.
+  std::string format() const;
+  /// True for silo-run-1 files, whose /scene text values are quoted TOML strings ("\"default\"") and
+  /// lists TOML text ("[]"); the app decodes them (scene_from_store). Newer files store plain text and
+  /// float64 arrays, as do foreign files.
+  bool scene_text_is_quoted() const;
 
   /// True if the three spacetime datasets exist (shapes not checked).
   bool has_spacetime() const;
@@ -41,7 +47,7 @@ class StoreReader {
   /// Throws StoreError if one is missing or the shapes disagree ([T x H], [T], [H]; phi like vy).
   SpacetimeData read_spacetime() const;
 
-  /// Scalar attributes of /scene (numbers and strings), by name; empty if there is no /scene.
+  /// Attributes of /scene (numbers, strings, lists of numbers), by name; empty if there is no /scene.
   std::vector<Attribute> read_scene_attributes() const;
 
   /// /discharge/{tag,time,count}; empty records if the file has no /discharge.
@@ -61,7 +67,9 @@ class StoreReader {
   /// Attributes of /checkpoint (including spacetime_columns, exits, frames recorded at checkpoint time).
   std::vector<Attribute> read_checkpoint_attributes() const;
 
-  /// /waves (fronts and summary), or nullopt if the file has none.
+  /// /waves (fronts and summary), or nullopt if the file has none. Names are summary.json's: older
+  /// files' extras `<name>_<unit>_err` come back as `<name>_err_<unit>`, and their fronts'
+  /// end_time_s/end_height_m fill the same fields as death_time_s/death_height_m.
   std::optional<WavesRecord> read_waves(const std::string& group = layout::kWaves) const;
 
  private:

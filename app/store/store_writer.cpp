@@ -6,6 +6,7 @@
 #include <string>
 #include <type_traits>
 
+#include "app/store/dataset_notes.h"
 #include "app/store/h5_util.h"
 #include "app/store/layout.h"
 
@@ -126,26 +127,33 @@ struct StagedWaves {
 
 }  // namespace
 
-// A table of fronts as parallel 1D datasets in group g (/waves/fronts, a frame's live_fronts).
-void write_front_columns(hid_t g, const std::vector<WaveFrontRecord>& fr) {
+// A table of fronts as parallel 1D datasets in group g: /waves/fronts (table Fronts, the final report,
+// named as summary.json's fronts: death_time_s, death_height_m) or a frame's live_fronts (table
+// LiveFronts: end_time_s, end_height_m, as the fronts have not ended). `id` is the dimension scale.
+void write_front_columns(hid_t g, const std::vector<WaveFrontRecord>& fr, DatasetTable table) {
+  const bool final_report = table == DatasetTable::Fronts;
+  std::vector<Handle> columns;
   auto column = [&](const char* n, auto member) {
     using V = std::remove_cvref_t<decltype(fr[0].*member)>;
     std::vector<V> values;
     values.reserve(fr.size());
     for (const WaveFrontRecord& r : fr) values.push_back(r.*member);
-    h5::write_vector<V>(g, n, values, std::is_same_v<V, double> ? H5T_IEEE_F64LE : H5T_STD_I64LE, 0);
+    columns.push_back(h5::write_vector<V>(g, n, values, std::is_same_v<V, double> ? H5T_IEEE_F64LE : H5T_STD_I64LE, 0));
+    describe_dataset(columns.back().get(), table, n);
   };
   column("id", &WaveFrontRecord::id);
   column("birth_time_s", &WaveFrontRecord::birth_time_s);
   column("birth_height_m", &WaveFrontRecord::birth_height_m);
   column("speed_m_per_s", &WaveFrontRecord::speed_m_per_s);
   column("speed_err_m_per_s", &WaveFrontRecord::speed_err_m_per_s);
-  column("end_time_s", &WaveFrontRecord::end_time_s);
-  column("end_height_m", &WaveFrontRecord::end_height_m);
+  column(final_report ? "death_time_s" : "end_time_s", &WaveFrontRecord::end_time_s);
+  column(final_report ? "death_height_m" : "end_height_m", &WaveFrontRecord::end_height_m);
   column("amplitude_m_per_s", &WaveFrontRecord::amplitude_m_per_s);
   column("polarity", &WaveFrontRecord::polarity);
   column("n_points", &WaveFrontRecord::n_points);
   column("kind", &WaveFrontRecord::kind);
+  h5::make_dimension_scale(columns[0].get(), "id");
+  for (std::size_t k = 1; k < columns.size(); ++k) h5::attach_dimension_scale(columns[k].get(), columns[0].get(), 0);
 }
 
 struct StoreWriter::Impl {
@@ -190,13 +198,24 @@ struct StoreWriter::Impl {
       const hsize_t h = heights.size();
       const std::size_t element = options.spacetime_float32 ? 4 : 8;
       const hsize_t chunk_rows = std::max<std::size_t>(1, options.spacetime_chunk_bytes / (element * h));
-      h5::write_vector<double>(f, layout::kSpacetimeHeight, heights, H5T_IEEE_F64LE, 0);
+      Handle height = h5::write_vector<double>(f, layout::kSpacetimeHeight, heights, H5T_IEEE_F64LE, 0);
       vy = Extendible::create(f, layout::kSpacetimeVy, spacetime_type(), 2, h, chunk_rows, options.deflate_level);
       if (has_phi)
         phi = Extendible::create(f, layout::kSpacetimePhi, spacetime_type(), 2, h, chunk_rows, options.deflate_level);
       time = Extendible::create(f, layout::kSpacetimeTime, H5T_IEEE_F64LE, 1, 1, kChunkRows1D, 0);
-      h5::write_attribute(vy->dataset.get(), {"units", std::string("m/s")});
-      h5::write_attribute(time->dataset.get(), {"units", std::string("s")});
+      // time and height are the dimension scales of vy and phi (xarray: dims (time, height) with
+      // coordinates). The attachments are attributes written once, here, in the same flush as the
+      // datasets; appends and resume's cut-back only change extents, which leaves them valid.
+      describe_dataset(height.get(), DatasetTable::Spacetime, "height");
+      describe_dataset(time->dataset.get(), DatasetTable::Spacetime, "time");
+      h5::make_dimension_scale(time->dataset.get(), "time");
+      h5::make_dimension_scale(height.get(), "height");
+      for (Extendible* field : {&*vy, phi ? &*phi : nullptr}) {
+        if (!field) continue;
+        describe_dataset(field->dataset.get(), DatasetTable::Spacetime, field == &*vy ? "vy" : "phi");
+        h5::attach_dimension_scale(field->dataset.get(), time->dataset.get(), 0);
+        h5::attach_dimension_scale(field->dataset.get(), height.get(), 1);
+      }
     }
     const hsize_t n = staged_time.size();
     vy->append(H5T_NATIVE_DOUBLE, staged_vy.data(), n, layout::kSpacetimeVy);
@@ -216,6 +235,12 @@ struct StoreWriter::Impl {
       exit_time = Extendible::create(f, layout::kDischargeTime, H5T_IEEE_F64LE, 1, 1, kChunkRows1D, 0);
       exit_count = Extendible::create(f, layout::kDischargeCount, H5T_STD_I64LE, 1, 1, kChunkRows1D, 0);
       exit_tag = Extendible::create(f, layout::kDischargeTag, H5T_STD_I32LE, 1, 1, kChunkRows1D, 0);
+      describe_dataset(exit_time->dataset.get(), DatasetTable::Discharge, "time");
+      describe_dataset(exit_count->dataset.get(), DatasetTable::Discharge, "count");
+      describe_dataset(exit_tag->dataset.get(), DatasetTable::Discharge, "tag");
+      h5::make_dimension_scale(exit_time->dataset.get(), "time");
+      h5::attach_dimension_scale(exit_count->dataset.get(), exit_time->dataset.get(), 0);
+      h5::attach_dimension_scale(exit_tag->dataset.get(), exit_time->dataset.get(), 0);
     }
     const hsize_t n = staged_exit_time.size();
     // count[k] = number of exits up to and including exit k (the running total N(t) at time[k]).
@@ -243,19 +268,27 @@ struct StoreWriter::Impl {
       h5::write_attribute(g.get(), {"step", s.step});
       h5::write_attribute(g.get(), {"outlet_open", std::int64_t{s.outlet_open ? 1 : 0}});
       h5::write_attribute(g.get(), {"discharged", s.discharged});
-      h5::write_vector<std::int32_t>(g.get(), "tag", s.tag, H5T_STD_I32LE, level);
+      // The particle dimension is the tag: the dimension scale of every per-particle field.
+      Handle tag = h5::write_vector<std::int32_t>(g.get(), "tag", s.tag, H5T_STD_I32LE, level);
+      describe_dataset(tag.get(), DatasetTable::Frame, "tag");
+      h5::make_dimension_scale(tag.get(), "tag");
       const hid_t t = frame_type();
-      h5::write_vector<double>(g.get(), "x", s.x, t, level);
-      h5::write_vector<double>(g.get(), "y", s.y, t, level);
-      h5::write_vector<double>(g.get(), "z", s.z, t, level);
-      h5::write_vector<double>(g.get(), "vx", s.vx, t, level);
-      h5::write_vector<double>(g.get(), "vy", s.vy, t, level);
-      h5::write_vector<double>(g.get(), "vz", s.vz, t, level);
-      h5::write_vector<double>(g.get(), "radius", s.radius, t, level);
+      auto field = [&](const char* field_name, const std::vector<double>& values) {
+        Handle d = h5::write_vector<double>(g.get(), field_name, values, t, level);
+        describe_dataset(d.get(), DatasetTable::Frame, field_name);
+        h5::attach_dimension_scale(d.get(), tag.get(), 0);
+      };
+      field("x", s.x);
+      field("y", s.y);
+      field("z", s.z);
+      field("vx", s.vx);
+      field("vy", s.vy);
+      field("vz", s.vz);
+      field("radius", s.radius);
       // The fronts live at this frame, so that silo render draws the marks the run drew.
       Handle lf = check(H5Gcreate2(g.get(), "live_fronts", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                         "cannot create group " + group_path + "/live_fronts");
-      write_front_columns(lf.get(), staged_frame_fronts[k]);
+      write_front_columns(lf.get(), staged_frame_fronts[k], DatasetTable::LiveFronts);
       ++frames_flushed;
     }
     staged_frames.clear();
@@ -274,7 +307,7 @@ struct StoreWriter::Impl {
     delete_if_exists(f, fronts_path);
     Handle g = check(H5Gcreate2(f, fronts_path.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                      "cannot create group " + fronts_path);
-    write_front_columns(g.get(), staged.fronts);
+    write_front_columns(g.get(), staged.fronts, DatasetTable::Fronts);
     const WaveSummaryRecord& s = staged.summary;
     // Replace every attribute of /waves, so stale extras from an earlier call do not linger.
     for (const Attribute& old : h5::read_attributes(waves.get())) H5Adelete(waves.get(), old.key.c_str());
@@ -307,10 +340,10 @@ struct StoreWriter::Impl {
     h5::write_attribute(g.get(), {"frames", sc.frames});
     const int level = options.checkpoint_deflate_level;
     auto ints = [&](const char* n, const std::vector<std::int32_t>& v) {
-      h5::write_vector<std::int32_t>(g.get(), n, v, H5T_STD_I32LE, level);
+      describe_dataset(h5::write_vector<std::int32_t>(g.get(), n, v, H5T_STD_I32LE, level).get(), DatasetTable::Checkpoint, n);
     };
     auto reals = [&](const char* n, const std::vector<double>& v) {
-      h5::write_vector<double>(g.get(), n, v, H5T_IEEE_F64LE, level);
+      describe_dataset(h5::write_vector<double>(g.get(), n, v, H5T_IEEE_F64LE, level).get(), DatasetTable::Checkpoint, n);
     };
     ints("tag", c.tag);
     reals("radius", c.radius);

@@ -6,9 +6,11 @@ target_link_libraries(test_app_pipeline PRIVATE silo_pipeline GTest::gtest_main)
 gtest_discover_tests(test_app_pipeline PROPERTIES LABELS app DISCOVERY_TIMEOUT 30)
 
 # The store tests create foreign files with the raw HDF5 C API, so they link HDF5 themselves.
-find_package(HDF5 REQUIRED COMPONENTS C)
-add_executable(test_app_store store_roundtrip_test.cpp store_errors_test.cpp store_crash_test.cpp store_test_util.cpp)
-target_link_libraries(test_app_store PRIVATE silo_store HDF5::HDF5 GTest::gtest_main)
+# HL: H5DSis_attached and friends, to check the dimension scales (store_self_describing_test.cpp).
+find_package(HDF5 REQUIRED COMPONENTS C HL)
+add_executable(test_app_store store_roundtrip_test.cpp store_errors_test.cpp store_crash_test.cpp store_self_describing_test.cpp
+               store_test_util.cpp)
+target_link_libraries(test_app_store PRIVATE silo_store hdf5::hdf5_hl HDF5::HDF5 GTest::gtest_main)
 gtest_discover_tests(test_app_store PROPERTIES LABELS app DISCOVERY_TIMEOUT 30)
 
 # The GUI test needs a display: CTest runs it under a virtual X server (xvfb-run -a), where a missing
@@ -44,7 +46,7 @@ endif()
 # the silo binary on a tiny scene (tests/app/scenes/tiny.toml, a few seconds each).
 if(TARGET silo)
   add_executable(test_app_cli scene_file_test.cpp cli_test.cpp cli_files_test.cpp accuracy_cli_test.cpp settle_cache_test.cpp sweep_test.cpp
-                 golden_hash_test.cpp golden_run_test.cpp replicas_cli_test.cpp store_checksum_test.cpp full_disk_test.cpp
+                 golden_hash_test.cpp golden_run_test.cpp replicas_cli_test.cpp store_checksum_test.cpp full_disk_test.cpp cli_store_format_test.cpp
                  ${PROJECT_SOURCE_DIR}/tests/render/image_compare.cpp)
   target_include_directories(test_app_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests/render)
   target_link_libraries(test_app_cli PRIVATE silo_app HDF5::HDF5 GTest::gtest_main)

@@ -257,11 +257,12 @@ TEST(StoreForeign, SceneAttributesOfOtherTypes) {
     H5Fclose(f);
   }
   const std::vector<Attribute> attrs = StoreReader(p).read_scene_attributes();
-  // Sorted by name; "origin" (3 values) is skipped.
-  ASSERT_EQ(attrs.size(), 3u);
+  // Sorted by name; "origin" (3 values, a 1-D array) is a list of doubles.
+  ASSERT_EQ(attrs.size(), 4u);
   EXPECT_EQ(attrs[0], (Attribute{"count", std::int64_t{300}}));
   EXPECT_EQ(attrs[1], (Attribute{"gravity", 0.5}));
   EXPECT_EQ(attrs[2], (Attribute{"name", std::string("hopper")}));
+  EXPECT_EQ(attrs[3], (Attribute{"origin", std::vector<double>{1, 2, 3}}));
 }
 
 }  // namespace
