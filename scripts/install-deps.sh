@@ -12,6 +12,7 @@ packages=(
   libimgui-dev libglfw3-dev xvfb xauth                   # the GUI and its test under a virtual display
   lammps openmpi-bin jq python3                          # the reference peer and the scripts of bench/
   python3-numpy python3-h5py                             # bench/lammps/record_spacetime.sh: LAMMPS spacetimes as HDF5
+  python3-xarray python3-h5netcdf python3-matplotlib     # docs/python.md's example (ctest python_read_run_example)
 )
 missing=()
 for p in "${packages[@]}"; do

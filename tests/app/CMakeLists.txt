@@ -61,6 +61,16 @@ if(TARGET silo)
   gtest_discover_tests(test_app_cli PROPERTIES LABELS app ENVIRONMENT "OMP_WAIT_POLICY=passive;DISPLAY=" DISCOVERY_TIMEOUT 30)
 endif()
 
+# docs/python.md's example, run on a tiny run (h5py, xarray's h5netcdf engine, matplotlib; Debian's
+# /usr/bin/python3, whose packages scripts/install-deps.sh installs).
+if(TARGET silo AND EXISTS /usr/bin/python3)
+  add_test(NAME python_read_run_example
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/python_example_test.sh $<TARGET_FILE:silo>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/scenes/tiny.toml ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python_read_run_example PROPERTIES LABELS app TIMEOUT 120
+                       ENVIRONMENT "OMP_WAIT_POLICY=passive;SILO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/python-cache;MPLBACKEND=Agg")
+endif()
+
 # silo gui itself under Xvfb, with a scripted interaction (open the outlet, run 1 s, export a frame).
 if(TARGET silo AND SILO_XVFB_RUN)
   add_test(NAME app_gui_scripted_run
