@@ -13,7 +13,8 @@
 namespace silo::app {
 // A text value as a TOML basic string that is also a JSON string: quotes, backslashes and control
 // characters escaped (\", \\, \n, \uXXXX; DEL too, which TOML forbids raw); bytes that are not UTF-8
-// become U+FFFD. summary.json, run.h5's /scene and the scene files written by --dump-scene read it back.
+// become U+FFFD. summary.json, the scene files written by --dump-scene and (before silo-run-2) run.h5's /scene
+// read it back; run.h5 now stores the decoded text (app/store_output.cpp).
 std::string quote_text(const std::string& value) {
   std::string q = nlohmann::json(value).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   std::string out;
