@@ -6,9 +6,11 @@ target_link_libraries(test_app_pipeline PRIVATE silo_pipeline GTest::gtest_main)
 gtest_discover_tests(test_app_pipeline PROPERTIES LABELS app DISCOVERY_TIMEOUT 30)
 
 # The store tests create foreign files with the raw HDF5 C API, so they link HDF5 themselves.
-find_package(HDF5 REQUIRED COMPONENTS C)
-add_executable(test_app_store store_roundtrip_test.cpp store_errors_test.cpp store_crash_test.cpp store_test_util.cpp)
-target_link_libraries(test_app_store PRIVATE silo_store HDF5::HDF5 GTest::gtest_main)
+# HL: H5DSis_attached and friends, to check the dimension scales (store_self_describing_test.cpp).
+find_package(HDF5 REQUIRED COMPONENTS C HL)
+add_executable(test_app_store store_roundtrip_test.cpp store_errors_test.cpp store_crash_test.cpp store_self_describing_test.cpp
+               store_test_util.cpp)
+target_link_libraries(test_app_store PRIVATE silo_store hdf5::hdf5_hl HDF5::HDF5 GTest::gtest_main)
 gtest_discover_tests(test_app_store PROPERTIES LABELS app DISCOVERY_TIMEOUT 30)
 
 # The GUI test needs a display: CTest runs it under a virtual X server (xvfb-run -a), where a missing
@@ -45,7 +47,7 @@ endif()
 if(TARGET silo)
   add_executable(test_app_cli scene_file_test.cpp cli_test.cpp cli_files_test.cpp accuracy_cli_test.cpp settle_cache_test.cpp sweep_test.cpp
                  golden_hash_test.cpp golden_run_test.cpp replicas_cli_test.cpp store_checksum_test.cpp full_disk_test.cpp
-                 cli_traps_test.cpp limits_test.cpp
+                 cli_traps_test.cpp limits_test.cpp cli_store_format_test.cpp
                  ${PROJECT_SOURCE_DIR}/tests/render/image_compare.cpp)
   target_include_directories(test_app_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests/render)
   target_link_libraries(test_app_cli PRIVATE silo_app HDF5::HDF5 GTest::gtest_main)
@@ -58,6 +60,16 @@ if(TARGET silo)
     target_compile_definitions(test_app_cli PRIVATE SILO_MPIRUN="${SILO_MPIRUN_PROGRAM}")
   endif()
   gtest_discover_tests(test_app_cli PROPERTIES LABELS app ENVIRONMENT "OMP_WAIT_POLICY=passive;DISPLAY=" DISCOVERY_TIMEOUT 30)
+endif()
+
+# docs/python.md's example, run on a tiny run (h5py, xarray's h5netcdf engine, matplotlib; Debian's
+# /usr/bin/python3, whose packages scripts/install-deps.sh installs).
+if(TARGET silo AND EXISTS /usr/bin/python3)
+  add_test(NAME python_read_run_example
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/python_example_test.sh $<TARGET_FILE:silo>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/scenes/tiny.toml ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python_read_run_example PROPERTIES LABELS app TIMEOUT 120
+                       ENVIRONMENT "OMP_WAIT_POLICY=passive;SILO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/python-cache;MPLBACKEND=Agg")
 endif()
 
 # silo gui itself under Xvfb, with a scripted interaction (open the outlet, run 1 s, export a frame).
