@@ -206,7 +206,7 @@ Scene parse_scene_text(const std::string& text, const std::string& source) {
 }
 
 void apply_override(Scene& s, const std::string& assignment, const std::string& origin) {
-  const std::string where = origin.empty() ? "--set " + assignment : origin;
+  const std::string where = origin.empty() ? "--set " + shown(assignment) : origin;
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw SceneError(where + ": expected key=value, e.g. --set particles.youngs_modulus_pa=1e6 or --set E=1e6");

@@ -85,7 +85,10 @@ TEST(CliStoreFormat, SceneValuesAreThoseOfSummaryJson) {
     else EXPECT_EQ(j.is_boolean() ? std::int64_t{j.get<bool>()} : j.get<std::int64_t>(), std::get<std::int64_t>(a.value)) << a.key;
     ++compared;
   }
-  EXPECT_EQ(compared + 1, static_cast<int>(scene.size()));  // all but "source"
+  // All but "source" and "base": where the values came from (the file, the base scene it inherits),
+  // not values; /scene holds the resolved values only.
+  EXPECT_EQ(compared + 2, static_cast<int>(scene.size()));
+  EXPECT_TRUE(scene.contains("source") && scene.contains("base"));
   EXPECT_EQ(*silo::store::find_attribute(attributes, "name"), AttributeValue(std::string("tiny")));
   EXPECT_EQ(*silo::store::find_attribute(attributes, "output.frame_times_s"), AttributeValue(std::vector<double>{0.3, 0.6}));
   EXPECT_EQ(*silo::store::find_attribute(attributes, "render.zoom_m"), AttributeValue(std::vector<double>{}));
