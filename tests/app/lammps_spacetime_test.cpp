@@ -143,3 +143,24 @@ TEST(LammpsSpacetime, StiffPaperSceneFlowWavesAtTheSpeedAndFrequencySeen) {
   EXPECT_TRUE(w["passage_frequency_resolved"].get<bool>());
   EXPECT_TRUE(w["spectral_frequency_resolved"].get<bool>());
 }
+
+TEST(LammpsSpacetime, MiddlePaperSceneFlowWavesAtTheSpeedAndFrequencySeen) {
+  // E = 1e5, 10 s of drain recorded by LAMMPS at 1 ms on silo's settled packing (18 Dec 2026, 1830 s
+  // wall on one rank), kept every 5th sample (5 ms; silo's rule is 6.3 ms at this c0) below 430 m as half
+  // floats (bench/lammps/crop_h5.py --every 5 --top-m 430 --float16; 1.1 MB). By eye on raw vy: the
+  // strongest dark band runs from (4.0 s, 150 m) to (6.3 s, 400 m), 109 m/s, and a later one from
+  // (8.5 s, 150 m) to (9.9 s, 300 m), 107 m/s; at 150 m the bands pass at about 4.1, 6.3 and 8.5 s, one
+  // every ~2.2 s (0.45 Hz). The estimators: c 107 ± 13 m/s (slant stack 109, lag 83), f 0.42 ± 0.03 Hz
+  // (passages 0.419, autocorrelation 0.420); silo's own replicas of the scene at 10 s give 88 ± 7 m/s and
+  // 0.42 ± 0.06 Hz. The test asks both estimators of each to resolve and agree, c in 80–140 m/s and f in
+  // 0.3–0.6 Hz.
+  const std::string file = std::string(SILO_SOURCE_DIR) + "/tests/data/lammps/paper_E1e5_G1_D15_10s.h5";
+  const nlohmann::json w = expect_flow_speed_read_by_eye(file, 1e5, 80, 140);
+  ASSERT_TRUE(w.is_object());
+  ASSERT_TRUE(w["frequency_resolved"].get<bool>()) << w.dump(2);
+  const double f = w["frequency_hz"].get<double>();
+  EXPECT_GT(f, 0.3) << w.dump(2);
+  EXPECT_LT(f, 0.6) << w.dump(2);
+  EXPECT_TRUE(w["passage_frequency_resolved"].get<bool>());
+  EXPECT_TRUE(w["spectral_frequency_resolved"].get<bool>());
+}
