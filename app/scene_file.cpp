@@ -1,5 +1,7 @@
 #include "app/scene_file.h"
 
+#include <cstdio>
+
 #include <toml++/toml.h>
 
 #include <filesystem>
@@ -73,6 +75,7 @@ std::string shown(const std::string& value) {
 // 33 s and printed 10^6 lines); the rest are counted.
 constexpr std::size_t kMaxListedErrors = 20;
 constexpr std::size_t kMaxNameChars = 200, kMaxDescriptionChars = 4000;
+constexpr std::uintmax_t kMaxSceneFileBytes = 16u << 20;
 
 void set_key(Scene& s, const std::string& key, const std::string& value, const std::string& where,
              std::vector<std::string>& errors) {
@@ -128,6 +131,14 @@ void apply_table(Scene& s, const toml::table& table, const std::string& origin) 
 std::string read_file_text(const std::string& path) {
   if (std::filesystem::is_directory(path))
     throw SceneError(path + ": is a folder, not a scene file (give a .toml file, e.g. assets/scenes/paper.toml, or none for the built-in default)");
+  // A device or a pipe would be read for ever (`silo run /dev/zero` grew without bound), and a scene is
+  // a few kB: anything but a regular file, or one over kMaxSceneFileBytes, is refused unread.
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw SceneError(path + ": not a regular file (a device, a pipe or a socket); give a .toml scene file");
+  if (const auto size = std::filesystem::file_size(path, ec); !ec && size > kMaxSceneFileBytes)
+    throw SceneError(path + ": " + std::to_string(size) + " bytes; a scene file is a few kB (at most " +
+                     std::to_string(kMaxSceneFileBytes) + " bytes are read)");
   std::ifstream f(path);
   if (!f) throw SceneError(path + ": cannot open the scene file (no such file, or not readable)");
   std::stringstream buf;
@@ -233,7 +244,12 @@ void validate_scene(const Scene& s) {
   if (s.description.size() > kMaxDescriptionChars)
     bad("description", "at most " + std::to_string(kMaxDescriptionChars) + " characters");
   const auto& o = s.output;
-  if (!(o.bin_height_m > 0) || o.bin_height_m > s.sim.height_m) bad("output.bin_height_m", "must be > 0 m and at most the silo height");
+  char eighth[32];
+  std::snprintf(eighth, sizeof eighth, "%g", s.sim.height_m / 8);
+  // The wave trackers need at least 8 height bins (they refused fewer only after the settle).
+  if (!(o.bin_height_m > 0) || o.bin_height_m > s.sim.height_m / 8)
+    bad("output.bin_height_m", std::string("must be > 0 m and leave at least 8 height bins in the silo (at most silo.height_m / 8 = ") +
+                                   eighth + " m)");
   if (!(o.sample_interval_s >= 0)) bad("output.sample_interval_s", "must be >= 0 s (0 = chosen from c0)");
   if (o.sample_interval_s > 0 && o.sample_interval_s < s.sim.dt_s) bad("output.sample_interval_s", "must be at least one time step (time.dt_s)");
   if (!(o.frame_interval_s >= 0)) bad("output.frame_interval_s", "must be >= 0 s (0 = no periodic frames)");

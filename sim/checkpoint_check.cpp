@@ -1,5 +1,6 @@
 #include "sim/checkpoint_check.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -66,11 +67,17 @@ std::string checkpoint_problem(const Checkpoint& c, const SimConfig& cfg) {
       return say("checkpoint: pair %lld refers to tag %lld, which is not a particle in the silo", static_cast<long long>(q), live(a) ? b : a);
     if (a >= b) return say("checkpoint: pair %lld has tags %lld", static_cast<long long>(q), a) + " and " + std::to_string(b) + " (the first must be below the second)";
     for (int i = 0; i < 3; ++i)
-      if (!std::isfinite(c.pair_history[3 * q + i])) return say("checkpoint: pair %lld (tags %lld) has a non-finite history", static_cast<long long>(q), a);
+      if (!(std::abs(c.pair_history[3 * q + i]) <= 10 * cfg.diameter_m))
+        return say("checkpoint: pair %lld (tags %lld) has a non-finite or impossible history (beyond ten diameters)", static_cast<long long>(q), a);
   }
   // Numbers.
   if (c.step < 0 || !std::isfinite(c.time_s) || c.time_s < 0) return say("checkpoint: step %lld, time %g s", c.step, 0, c.time_s);
   const double d = cfg.diameter_m;
+  // No grain of the scene moves faster than ten times the larger of the sound speed c0 and the speed of
+  // a fall through ten silo heights; anything faster is a damaged file (a velocity of 1e150 m/s passed
+  // the finiteness check and threw the engine's cell grid out of range: fuzz/fuzz_checkpoint.cpp).
+  const double max_speed = 10 * std::max(std::sqrt(cfg.youngs_modulus_pa / cfg.density_kg_per_m3),
+                                          std::sqrt(2 * kEarthGravity * cfg.gravity_g * 10 * (cfg.height_m + d)));
   for (std::size_t k = 0; k < n; ++k) {
     const long long t = c.tag[k];
     const double v[] = {c.radius[k], c.x[k], c.y[k], c.z[k], c.vx[k], c.vy[k], c.vz[k], c.wx[k], c.wy[k], c.wz[k],
@@ -83,6 +90,21 @@ std::string checkpoint_problem(const Checkpoint& c, const SimConfig& cfg) {
     if (c.x[k] < -d || c.x[k] > cfg.width_m + d || c.z[k] < -d || c.z[k] > cfg.depth_m + d)
       return say("checkpoint: particle tag %lld lies outside the silo's walls (x = %g m", t, 0, c.x[k]) + ", z = " + std::to_string(c.z[k]) + " m)";
     if (std::abs(c.y[k]) > 10 * (cfg.height_m + d)) return say("checkpoint: particle tag %lld lies far outside the silo (y = %g m)", t, 0, c.y[k]);
+    const double speed = std::sqrt(c.vx[k] * c.vx[k] + c.vy[k] * c.vy[k] + c.vz[k] * c.vz[k]);
+    if (!(speed <= max_speed)) return say("checkpoint: particle tag %lld moves at %g m/s", t, 0, speed) + " (at most " + std::to_string(max_speed) + " m/s is possible in this scene)";
+    // Forces and torques below those of a full-diameter overlap (Hertz: F ~ E d^2), ten times over; a
+    // stored force of 1e29 N kicked the velocities to overflow in the first half step.
+    const double max_force = 10 * cfg.youngs_modulus_pa * d * d;
+    for (double f : {c.fx[k], c.fy[k], c.fz[k]})
+      if (!(std::abs(f) <= max_force)) return say("checkpoint: particle tag %lld carries a force of %g N", t, 0, f) + " (at most " + std::to_string(max_force) + " N in this scene)";
+    for (double q : {c.tx[k], c.ty[k], c.tz[k]})
+      if (!(std::abs(q) <= max_force * d)) return say("checkpoint: particle tag %lld carries a torque of %g N m", t, 0, q);
+    // The tangential histories are displacements: a contact breaks long before it slides a diameter.
+    for (int i = 0; i < kWallSlots * 3; ++i)
+      if (!(std::abs(c.wall_history[k * kWallSlots * 3 + i]) <= 10 * d))
+        return say("checkpoint: particle tag %lld has a wall history of %g m", t, 0, c.wall_history[k * kWallSlots * 3 + i]);
+    const double spin = std::sqrt(c.wx[k] * c.wx[k] + c.wy[k] * c.wy[k] + c.wz[k] * c.wz[k]);
+    if (!(spin * c.radius[k] <= max_speed)) return say("checkpoint: particle tag %lld spins at %g rad/s", t, 0, spin);
   }
   return "";
 }

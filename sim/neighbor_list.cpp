@@ -15,11 +15,11 @@ void CellGrid::setup(double x_lo, double x_hi, double y_lo, double y_hi, double 
 }
 
 int CellGrid::cell_of(double x, double y) const {
-  int cx = static_cast<int>(std::floor((x - x_min) / cell));
-  int cy = static_cast<int>(std::floor((y - y_min) / cell));
-  cx = std::clamp(cx, 0, nx - 1);
-  cy = std::clamp(cy, 0, ny - 1);
-  return cy * nx + cx;
+  // Clamped while still a double: a centre far outside the grid (a particle the engine is about to
+  // report as lost) would otherwise overflow the int conversion (found by fuzz/fuzz_checkpoint.cpp).
+  const double fx = std::clamp(std::floor((x - x_min) / cell), 0.0, static_cast<double>(nx - 1));
+  const double fy = std::clamp(std::floor((y - y_min) / cell), 0.0, static_cast<double>(ny - 1));
+  return static_cast<int>(fy) * nx + static_cast<int>(fx);
 }
 
 // Keep the nonzero histories of the current list in a CSR keyed by the owner's tag.

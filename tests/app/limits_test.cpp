@@ -133,3 +133,21 @@ TEST(Limits, OrphanedCacheTemporariesAreRemovedAndLiveOnesKept) {
   EXPECT_TRUE(fs::exists(live)) << "this process is alive: its temporary may be in use";
   EXPECT_TRUE(fs::exists(other));
 }
+
+// `silo run /dev/zero` read for ever; a device or a pipe is refused unread.
+TEST(Limits, ADeviceAsTheSceneIsRefusedUnread) {
+  const auto r = run_silo("run /dev/zero --no-render --out " + fresh_dir("limits-dev"));
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("/dev/zero: not a regular file"), std::string::npos) << r.output;
+}
+
+// Fewer than 8 height bins were refused by the wave tracker only after the settle ("WaveTracker: need at
+// least 8 increasing height bins", found while making the fuzzers' seeds).
+TEST(Limits, TooFewHeightBinsAreRefusedBeforeSettling) {
+  const auto r = run_silo("run " + tiny() + " --set silo.height_m=12 --set output.bin_height_m=2 --no-render --out " +
+                          fresh_dir("limits-bins"));
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("leave at least 8 height bins in the silo (at most silo.height_m / 8 = 1.5 m)"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("settle"), std::string::npos) << r.output;
+}

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "sim/checkpoint_io.h"
+#include "sim/neighbor_list.h"
 #include "sim_test_helpers.h"
 
 namespace silo::sim {
@@ -109,6 +110,56 @@ TEST(CheckpointCheck, EachDamageIsRefusedWithWhatIsWrong) {
     std::swap(c.pair_tag_a[0], c.pair_tag_b[0]);
     expect_refused(c, "the first must be below the second");
   }
+}
+
+// Found by fuzz/fuzz_checkpoint.cpp: finite but impossible numbers passed the checks, then the first
+// steps overflowed (a velocity of 1e150 m/s, a stored force of 1.35e29 N, a wall history of 1e236 m)
+// and threw the cell grid's int conversion out of range (UBSan).
+TEST(CheckpointCheck, ImpossibleMagnitudesAreRefused) {
+  const Checkpoint& good = flowing().cp;
+  {
+    Checkpoint c = good;
+    c.vx[4] = 1e150;
+    expect_refused(c, "moves at 1e+150 m/s");
+  }
+  {
+    Checkpoint c = good;
+    c.fy[14] = 1.35e29;
+    expect_refused(c, "carries a force of 1.35e+29 N");
+  }
+  {
+    Checkpoint c = good;
+    c.tz[2] = -1e40;
+    expect_refused(c, "carries a torque");
+  }
+  {
+    Checkpoint c = good;
+    c.wall_history[11] = -9.1e192;
+    expect_refused(c, "has a wall history of -9.1e+192 m");
+  }
+  {
+    Checkpoint c = good;
+    c.pair_history[4] = 1e300;
+    expect_refused(c, "impossible history");
+  }
+  {
+    Checkpoint c = good;
+    c.wz[3] = 1e200;
+    expect_refused(c, "spins at");
+  }
+}
+
+TEST(CellGrid, ACentreFarOutsideTheGridMapsToAnEdgeCell) {
+  CellGrid g;
+  g.setup(0, 10, 0, 20, 1.2);
+  for (double y : {-1e300, -5.0, 1e150, 1e300})
+    for (double x : {-1e300, 3.0, 1e300}) {
+      const int c = g.cell_of(x, y);
+      EXPECT_GE(c, 0);
+      EXPECT_LT(c, g.nx * g.ny);
+    }
+  EXPECT_EQ(g.cell_of(1e300, 1e300), g.nx * g.ny - 1);
+  EXPECT_EQ(g.cell_of(-1e300, -1e300), 0);
 }
 
 TEST(CheckpointIo, AFlippedByteFailsTheChecksumAndSaysSo) {
