@@ -3,6 +3,8 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+# VTK's XML writers for the files ParaView and VisIt open (app/vtk_files.h; the VTK render/ links).
+find_package(VTK 9.1 REQUIRED COMPONENTS IOXML)
 
 add_subdirectory(pipeline)
 add_subdirectory(store)
@@ -41,6 +43,7 @@ add_library(silo_app STATIC
   cmd_analyze.cpp
   cmd_gui.cpp
   cmd_render.cpp
+  lammps_dump.cpp
   lammps_export.cpp
   memory_budget.cpp
   output_dir.cpp
@@ -59,10 +62,12 @@ add_library(silo_app STATIC
   scene_keys.cpp
   sinks.cpp
   summary.cpp
+  vtk_files.cpp
+  vtk_output.cpp
 )
 target_include_directories(silo_app PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(silo_app PUBLIC silo_sim silo_analysis silo_render silo_pipeline silo_store silo_gui
-  CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::TOMLPP Threads::Threads)
+  CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::TOMLPP Threads::Threads VTK::IOXML)
 
 add_executable(silo main.cpp)
 target_link_libraries(silo PRIVATE silo_app)

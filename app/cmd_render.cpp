@@ -16,7 +16,9 @@
 #include "app/store/store_reader.h"
 #include "app/scene_file.h"
 #include "app/scene_keys.h"
+#include "app/sinks.h"
 #include "app/store_output.h"
+#include "app/vtk_output.h"
 
 namespace silo::app {
 
@@ -45,6 +47,8 @@ int render_command(const GlobalOptions& g, const std::string& file, const std::s
   auto sink = std::make_unique<RenderOutput>(scene, out, field.height_m);
   RenderOutput* renderer = sink.get();
   consumer.add_sink(std::move(sink));
+  // The VTK files (output.vtk, on unless --set output.vtk=false) and the LAMMPS dump (output.lammps_dump).
+  const ViewerSinks viewers = add_viewer_sinks(consumer, scene, out, false);
 
   std::size_t next = 0;  // the next stored column to replay
   auto columns_until = [&](double t_s) {
@@ -65,11 +69,15 @@ int render_command(const GlobalOptions& g, const std::string& file, const std::s
   rest.columns = columns_until(std::numeric_limits<double>::infinity());
   consumer.consume(rest);
   consumer.finish();
+  out.commit_all();  // frames.pvd, spacetime.vti, frames.dump: from their temporary names
 
   if (!g.quiet) {
     const auto t = renderer->timings();
-    std::printf("silo render: %zu frames from %s -> %s/ (median draw %.1f ms, PNG %.1f ms)\n", frames.size(), file.c_str(),
+    std::printf("silo render: %zu frames from %s -> %s/ (median draw %.1f ms, PNG %.1f ms", frames.size(), file.c_str(),
                 out.path().c_str(), t.draw_ms, t.png_ms);
+    if (viewers.vtk) std::printf("; frames.pvd + spacetime.vti, %.1f ms per VTP", 1e3 * viewers.vtk->frame_write_median_s());
+    if (viewers.lammps_dump) std::printf("; frames.dump");
+    std::printf(")\n");
   }
   if (!renderer->error().empty()) {
     std::fprintf(stderr, "silo render: %s\n", renderer->error().c_str());

@@ -36,6 +36,7 @@
 #include "app/store/analysis_bridge.h"
 #include "app/store/store_reader.h"
 #include "app/summary.h"
+#include "app/vtk_output.h"
 #include "pipeline/signals.h"
 
 namespace silo::app {
@@ -66,6 +67,7 @@ struct ResumeState {
   sim::Checkpoint checkpoint;
   analysis::SpacetimeField field;
   std::vector<sim::ExitRecord> exits;
+  std::vector<double> frame_times_s;  // the stored frames up to the checkpoint (the writer drops the rest)
   std::string store_path, dir;
 };
 
@@ -156,6 +158,12 @@ ResumeState read_resume(const RunOptions& o) {
   r.field = std::move(field);
   for (std::size_t k = 0; k < r.checkpoint.exit_tag.size(); ++k)
     r.exits.push_back({r.checkpoint.exit_tag[k], r.checkpoint.exit_time_s[k]});
+  const auto* frames_at_checkpoint = store::find_attribute(reader.read_checkpoint_attributes(), "frames");
+  const std::int64_t kept = frames_at_checkpoint && std::holds_alternative<std::int64_t>(*frames_at_checkpoint)
+                                ? std::get<std::int64_t>(*frames_at_checkpoint)
+                                : 0;
+  for (const auto& info : reader.list_frames())
+    if (info.index < kept) r.frame_times_s.push_back(info.time_s);
   return r;
 }
 
@@ -252,6 +260,7 @@ int run_command(const GlobalOptions& g, const RunOptions& o) {
       progress.message("removed " + std::to_string(stale) + " PNG frames of an earlier run from " + out.path() + "/frames");
   if (resume && !o.no_render) set_movie_aside(out.path());
   RenderOutput* renderer = add_render_sink(consumer, scene, out, o.no_render, progress, first_frame);
+  const ViewerSinks viewers = add_viewer_sinks(consumer, scene, out, o.no_render, resume ? &resume->frame_times_s : nullptr);
   if (resume) {
     // The stored columns and exits feed the tracker and the panel again (not the store).
     Frame before;
@@ -315,14 +324,8 @@ int run_command(const GlobalOptions& g, const RunOptions& o) {
     rec.render_movie_median_s = t.mp4_ms / 1e3;
     if (!renderer->error().empty()) rec.warnings.push_back("render: " + renderer->error());
   }
-  // What the folder holds: the registered files (run.h5), the renderer's (written in place) and the summary.
-  rec.outputs = out.committed_names();
-  if (resume) rec.outputs.push_back("run.h5");  // reopened in place, not registered
-  for (const char* name : {"movie.mp4", "spacetime.png", "spacetime_anomaly.png"})
-    if (std::filesystem::exists(std::filesystem::path(out.path()) / name)) rec.outputs.push_back(name);
-  if (rec.frames_drawn > 0 && std::filesystem::is_directory(std::filesystem::path(out.path()) / "frames"))
-    rec.outputs.push_back("frames/ (" + std::to_string(rec.frames_drawn) + " PNG)");
-  rec.outputs.push_back("summary.json");
+  if (viewers.vtk) rec.vtk_frame_write_median_s = viewers.vtk->frame_write_median_s();
+  rec.outputs = list_outputs(out, resume.has_value());
   write_summary(out, rec);
   out.commit_all();
   if (consumer_error) std::rethrow_exception(consumer_error);

@@ -7,7 +7,14 @@
 
 namespace silo::app {
 
-// Box: x [0, W], y [-2 d, H], z [0, depth]. Atoms: id type diameter density x y z;
+// The silo as a LAMMPS box, m: x [0, W], y [-2 d, H] (room below the floor for the spheres falling out
+// of the outlet until they are removed), z [0, depth]. Written by the data file and by frames.dump.
+struct LammpsBox {
+  double xlo, xhi, ylo, yhi, zlo, zhi;
+};
+LammpsBox lammps_box(const sim::SimConfig& c);
+
+// Box: lammps_box. Atoms: id type diameter density x y z;
 // Velocities: id vx vy vz wx wy wz. Ids are tags + 1.
 void write_lammps_data(const std::string& path, const sim::Engine& engine);
 

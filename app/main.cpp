@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("scene", run.scene, "scene file (TOML); none = the built-in default");
   run_cmd->add_option("--set", run.sets, "override a scene key: --set key=value (e.g. E=1e6, G=2, D=10)");
   run_cmd->add_option("--out", run.out, "output folder (summary.json, run.h5, frames/, movie.mp4)")->capture_default_str();
-  run_cmd->add_flag("--no-render", run.no_render, "no PNG frames or movie");
+  run_cmd->add_flag("--no-render", run.no_render, "no PNG frames, movie or VTK files (silo render writes them later)");
   run_cmd->add_option("--resume", run.resume, "continue from the checkpoint in RUN.h5");
   run_cmd->add_option("--replicas", run.replicas,
                       "run N replicas (protocol.seed = seed + k) into OUT/replica_K/ and report mean, spread and chi2 of the"

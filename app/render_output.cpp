@@ -61,9 +61,6 @@ render::FrameLabels scene_labels(const Scene& scene) {
 }
 
 namespace {
-// Half window of the panel's detrend, in samples: the real-run tracker's (analysis/run_wave_config.h).
-constexpr int kAnomalyHalfWindow = 16;
-
 // x rounded up to 1, 2 or 5 × 10^k.
 double nice_up(double x) {
   if (!(x > 0) || !std::isfinite(x)) return 1.0;
@@ -91,7 +88,7 @@ RenderOutput::RenderOutput(const Scene& scene, OutputDir& out, std::vector<doubl
     : scene_(scene),
       history_(heights_m),
       anomaly_history_(heights_m),
-      baseline_(heights_m.size(), kAnomalyHalfWindow),
+      baseline_(heights_m.size(), kAnomalyHalfWindowSamples),
       vy_range_(vy_range_m_per_s(scene)) {
   render::RenderOptions options = render_options(scene);
   options.first_frame_index = first_frame_index;

@@ -12,6 +12,11 @@
 
 namespace silo::app {
 
+// Half window D, in samples, of the anomaly the panel and spacetime_anomaly.png show (vy minus the centred
+// running median of 2D + 1 samples; the real-run tracker's detrend, analysis/run_wave_config.h, at silo's
+// own sample interval). spacetime.vti's anomaly_m_per_s is the same field.
+inline constexpr int kAnomalyHalfWindowSamples = 16;
+
 // The renderer's settings, colour range and labels for a scene (shared by `silo run` and `silo render`).
 render::RenderOptions render_options(const Scene& scene);
 double vy_range_m_per_s(const Scene& scene);

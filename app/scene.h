@@ -22,6 +22,8 @@ struct OutputConfig {
   int frame_width_px = 1280;             // output.frame_width_px
   int frame_height_px = 720;             // output.frame_height_px
   bool store_frames = true;              // output.store_frames (positions and velocities in run.h5)
+  bool vtk = true;                       // output.vtk (vtk/frame_NNNNNN.vtp, frames.pvd, spacetime.vti: ParaView, VisIt)
+  bool lammps_dump = false;              // output.lammps_dump (frames.dump, a LAMMPS text dump: OVITO)
   double flush_interval_s = 2.0;         // output.flush_interval_s (wall-clock seconds between HDF5 flushes)
   double checkpoint_interval_s = 1.0;    // output.checkpoint_interval_s (simulated seconds)
 };

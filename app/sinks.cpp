@@ -1,6 +1,8 @@
 #include "app/sinks.h"
 
+#include "app/lammps_dump.h"
 #include "app/render_output.h"
+#include "app/vtk_output.h"
 
 namespace silo::app {
 
@@ -16,6 +18,29 @@ RenderOutput* add_render_sink(RunConsumer& consumer, const Scene& scene, OutputD
     progress.message(std::string("warning: rendering is off: ") + e.what());
     return nullptr;
   }
+}
+
+ViewerSinks add_viewer_sinks(RunConsumer& consumer, const Scene& scene, OutputDir& out, bool no_render,
+                             const std::vector<double>* resumed_frame_times_s) {
+  ViewerSinks v;
+  const std::vector<double>& heights = consumer.trackers().flow.heights_m();
+  if (scene.output.vtk && !no_render) {
+    std::vector<PvdEntry> earlier;
+    int first = 0;
+    if (resumed_frame_times_s) {
+      earlier = resume_vtk_entries(out.path(), *resumed_frame_times_s);
+      first = static_cast<int>(resumed_frame_times_s->size());
+    }
+    auto s = std::make_unique<VtkOutput>(out, heights, first, std::move(earlier));
+    v.vtk = s.get();
+    consumer.add_sink(std::move(s));
+  }
+  if (scene.output.lammps_dump) {
+    consumer.add_sink(std::make_unique<LammpsDumpOutput>(
+        scene, out, resumed_frame_times_s ? static_cast<int>(resumed_frame_times_s->size()) : -1));
+    v.lammps_dump = true;
+  }
+  return v;
 }
 
 }  // namespace silo::app

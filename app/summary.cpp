@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 
 #include "analysis/derived.h"
@@ -85,6 +86,7 @@ void write_summary(OutputDir& out, const RunRecord& r) {
                   {"crf", s.output.movie_crf},
                   {"preset", s.output.movie_preset},
                   {"comment", movie_comment(s)}};
+  if (r.vtk_frame_write_median_s > 0) j["vtk"] = {{"frame_write_median_s", r.vtk_frame_write_median_s}};
   if (r.render_draw_median_s > 0)
     j["render"] = {{"draw_median_s", r.render_draw_median_s},
                    {"png_encode_median_s", r.render_encode_median_s},
@@ -104,6 +106,31 @@ void write_summary(OutputDir& out, const RunRecord& r) {
   const std::string path = out.temp_path("summary.json");
   std::ofstream f(path);
   f << j.dump(2) << "\n";
+}
+
+std::vector<std::string> list_outputs(const OutputDir& out, bool resumed) {
+  namespace fs = std::filesystem;
+  const fs::path dir(out.path());
+  std::vector<std::string> names;
+  auto add = [&](const std::string& n) {
+    if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
+  };
+  if (resumed) add("run.h5");  // reopened in place, not registered
+  for (const std::string& n : out.committed_names())
+    if (n != "summary.json" && (fs::exists(dir / n) || fs::exists(dir / (n + ".partial")))) add(n);
+  for (const char* n : {"movie.mp4", "spacetime.png", "spacetime_anomaly.png"})
+    if (fs::exists(dir / n)) add(n);
+  auto count = [&](const char* folder, const char* ext) {
+    std::error_code ec;
+    int n = 0;
+    if (fs::is_directory(dir / folder, ec))
+      for (const auto& e : fs::directory_iterator(dir / folder, ec)) n += e.path().extension() == ext;
+    return n;
+  };
+  if (const int n = count("frames", ".png")) add("frames/ (" + std::to_string(n) + " PNG)");
+  if (const int n = count("vtk", ".vtp")) add("vtk/ (" + std::to_string(n) + " VTP)");
+  add("summary.json");
+  return names;
 }
 
 void print_run_summary(const RunRecord& r, const std::string& dir, bool quiet) {

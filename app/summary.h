@@ -29,11 +29,18 @@ struct RunRecord {
   int interrupt_signal = 0;
   bool interrupted_while_settling = false;  // the stop came before the outlet opened (nothing drained)
   double render_draw_median_s = 0, render_encode_median_s = 0, render_movie_median_s = 0;
+  double vtk_frame_write_median_s = 0;  // one vtk/frame_NNNNNN.vtp (and frames.pvd), s; 0 = none written
   std::uint64_t state_hash = 0;
   std::int64_t resumed_from_step = -1;
 };
 
 void write_summary(OutputDir& out, const RunRecord& r);
+
+// What a run's folder holds, for summary.json's "outputs": the files registered with `out` (run.h5,
+// frames.pvd, spacetime.vti, frames.dump; present under their final or temporary name), those the
+// renderer writes in place (movie.mp4, spacetime.png, spacetime_anomaly.png), the frame folders with their
+// counts ("frames/ (N PNG)", "vtk/ (N VTP)") and summary.json. resumed: run.h5 was reopened in place.
+std::vector<std::string> list_outputs(const OutputDir& out, bool resumed);
 void print_run_summary(const RunRecord& r, const std::string& dir, bool quiet);
 
 }  // namespace silo::app

@@ -72,6 +72,31 @@ if(TARGET silo AND EXISTS /usr/bin/python3)
                        ENVIRONMENT "OMP_WAIT_POLICY=passive;SILO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/python-cache;MPLBACKEND=Agg")
 endif()
 
+# The files ParaView, VisIt and OVITO open (vtk/, frames.pvd, spacetime.vti, frames.dump), read back with
+# VTK's own readers and checked against run.h5 (one tiny run shared by the suite, plus a resume; ~20 s).
+# One ctest for the whole executable: the suite shares its run, which separate processes would redo (and race on).
+if(TARGET silo)
+  add_executable(test_app_viewer_files viewer_files_test.cpp)
+  target_link_libraries(test_app_viewer_files PRIVATE silo_app GTest::gtest_main)
+  target_compile_definitions(test_app_viewer_files PRIVATE SILO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SILO_BINARY="$<TARGET_FILE:silo>")
+  add_dependencies(test_app_viewer_files silo)
+  add_test(NAME app_viewer_files COMMAND test_app_viewer_files)
+  set_tests_properties(app_viewer_files PROPERTIES LABELS app TIMEOUT 180 ENVIRONMENT "OMP_WAIT_POLICY=passive;DISPLAY=")
+endif()
+
+# The real ParaView check, only where pvpython is found (Debian's paraview cannot be installed beside
+# libvtk9-dev, which the build needs: docs/outputs.md says how to run it by hand). SILO_PARAVIEW_PYTHONPATH:
+# an unpacked python3-paraview to put first on pvpython's path (tests/app/paraview_open.py).
+find_program(SILO_PVPYTHON pvpython)
+set(SILO_PARAVIEW_PYTHONPATH "" CACHE PATH "python3-paraview's dist-packages, if not installed where pvpython looks")
+if(TARGET silo AND SILO_PVPYTHON)
+  add_test(NAME app_paraview_open
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paraview_open_test.sh $<TARGET_FILE:silo> ${CMAKE_CURRENT_SOURCE_DIR}/scenes/tiny.toml
+                   ${SILO_PVPYTHON} ${CMAKE_CURRENT_BINARY_DIR}/paraview-open-run)
+  set_tests_properties(app_paraview_open PROPERTIES LABELS app TIMEOUT 180
+                       ENVIRONMENT "OMP_WAIT_POLICY=passive;DISPLAY=;SILO_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/paraview-cache;SILO_PARAVIEW_PYTHONPATH=${SILO_PARAVIEW_PYTHONPATH}")
+endif()
+
 # silo gui itself under Xvfb, with a scripted interaction (open the outlet, run 1 s, export a frame).
 if(TARGET silo AND SILO_XVFB_RUN)
   add_test(NAME app_gui_scripted_run

@@ -1,0 +1,49 @@
+// The VTK files as a sink of a run (docs/outputs.md): each drawn frame becomes vtk/frame_NNNNNN.vtp
+// (NNNNNN = the frame's index in run.h5's /frames) and an entry of frames.pvd, the ParaView time
+// series; the end of the run writes spacetime.vti. It runs where every sink runs, on the consumer
+// thread (app/run/consumer_thread.h), never on the simulation thread.
+//
+// Each .vtp is written under a temporary name and renamed at once (a frame file is whole or absent);
+// frames.pvd.partial is rewritten after every frame (a killed run leaves a collection of the frames it
+// wrote) and, like spacetime.vti, takes its final name with the run's other files (OutputDir).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "analysis/baseline.h"
+#include "app/output_dir.h"
+#include "app/run_consumer.h"
+#include "app/vtk_files.h"
+
+namespace silo::app {
+
+class VtkOutput : public FrameSink {
+ public:
+  // first_frame_index: the index of the next frame (a resumed run's count of stored frames); earlier:
+  // the collection's entries so far (a resumed run's frames whose .vtp exists).
+  VtkOutput(OutputDir& out, std::vector<double> heights_m, int first_frame_index = 0, std::vector<PvdEntry> earlier = {});
+  void consume(const Frame& f, const WaveTrackers& trackers) override;
+  void finish(const analysis::RunWaves& report) override;
+  void replay(const Frame& f) override { add_columns(f); }
+  std::int64_t frames_written() const { return frames_written_; }
+  // Median wall time to write one .vtp (and rewrite frames.pvd), s; 0 before the first.
+  double frame_write_median_s() const;
+
+ private:
+  void add_columns(const Frame& f);
+  std::string dir_, pvd_partial_, vti_partial_;
+  int next_index_;
+  std::vector<PvdEntry> entries_;
+  analysis::SpacetimeField field_;
+  std::vector<double> anomaly_;  // [time × height] like field_.vy_m_per_s; NaN until the baseline's delay has passed
+  analysis::CentredBaseline baseline_;
+  std::size_t next_anomaly_row_ = 0;
+  std::int64_t frames_written_ = 0;
+  std::vector<double> write_s_;
+};
+
+// The collection entries of a resumed run: frames 0 … count − 1 whose .vtp is in DIR/vtk/, at their stored
+// times; any .vtp from index count on (written after the checkpoint) is removed, the resumed run rewrites them.
+std::vector<PvdEntry> resume_vtk_entries(const std::string& dir, const std::vector<double>& frame_times_s);
+
+}  // namespace silo::app
