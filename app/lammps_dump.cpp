@@ -35,7 +35,12 @@ std::string first_frames(const std::string& path, int n) {
 
 LammpsDumpOutput::LammpsDumpOutput(const Scene& scene, OutputDir& out, int keep_frames)
     : box_(lammps_box(scene.sim)), path_(out.temp_path("frames.dump")) {
-  const std::string earlier = keep_frames >= 0 ? first_frames(out.final_path("frames.dump"), keep_frames) : "";
+  // A run that ended left frames.dump; a killed one, frames.dump.partial (path_ itself, read before it is rewritten).
+  std::string earlier;
+  if (keep_frames >= 0) {
+    const std::string done = out.final_path("frames.dump");
+    earlier = first_frames(std::ifstream(done).good() ? done : path_, keep_frames);
+  }
   file_ = std::fopen(path_.c_str(), "w");
   if (!file_) throw std::runtime_error(path_ + ": cannot write the LAMMPS dump");
   if (!earlier.empty()) std::fwrite(earlier.data(), 1, earlier.size(), file_);

@@ -284,25 +284,35 @@ TEST(ViewerFilesOff, NoRenderAndVtkFalseWriteNoVtk) {
   EXPECT_TRUE(fs::exists(b + "/frames/frame_000000.png"));
 }
 
-// A run stopped and resumed keeps one .vtp per stored frame and a collection of them all (the frames
-// written after the checkpoint are dropped with the store's and written again).
-TEST(ViewerFilesResume, ResumedRunKeepsTheCollectionWhole) {
+// A run killed (SIGKILL: its files left .partial) and resumed keeps one .vtp per stored frame, a collection
+// of them all and a dump of the same frames: those written after the checkpoint are dropped, as the
+// store drops its own, and written again.
+TEST(ViewerFilesResume, KilledAndResumedRunKeepsTheFilesWhole) {
   const std::string out = fresh_dir("viewer-files-resume");
   const pid_t pid = spawn_silo({"run", tiny(), "--quiet", "--out", out, "--set", "drain=60", "--set", "output.movie=false",
-                                "--set", "output.png=false", "--set", "output.checkpoint_interval_s=0.3"});
+                                "--set", "output.png=false", "--set", "output.checkpoint_interval_s=0.5", "--set",
+                                "output.lammps_dump=true"});
   ASSERT_GE(pid, 0);
-  for (int k = 0; k < 600 && !fs::exists(out + "/vtk/frame_000004.vtp"); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  kill(pid, SIGINT);
+  // Frame 6 is t = 1.2 s, after the checkpoint at 1.0 s.
+  for (int k = 0; k < 600 && !fs::exists(out + "/vtk/frame_000006.vtp"); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  kill(pid, SIGKILL);
   int status = 0;
   waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  ASSERT_EQ(WEXITSTATUS(status), 130);
-  const double t = read_json(out + "/summary.json")["interrupted"]["at_simulated_time_s"].get<double>();
-  const Result r = run_silo("run --resume " + out + "/run.h5 --quiet --set output.movie=false --set output.png=false --set drain=" +
-                            std::to_string(t + 0.5));
+  ASSERT_TRUE(fs::exists(out + "/run.h5.partial"));
+  ASSERT_TRUE(fs::exists(out + "/frames.dump.partial"));
+  const Result r = run_silo("run --resume " + out + "/run.h5.partial --quiet --set output.movie=false --set output.png=false "
+                            "--set output.lammps_dump=true --set drain=1.5");
   ASSERT_EQ(r.code, 0) << r.output;
   expect_collection_matches_store(out);
-  EXPECT_GE(read_pvd(out + "/frames.pvd").size(), 7u);
+  StoreReader reader(out + "/run.h5");
+  const auto frames = reader.list_frames();
+  EXPECT_GE(frames.size(), 8u);
+  std::ifstream dump(out + "/frames.dump");
+  std::vector<double> dump_times;
+  for (std::string line; std::getline(dump, line);)
+    if (line == "ITEM: TIME" && std::getline(dump, line)) dump_times.push_back(std::stod(line));
+  ASSERT_EQ(dump_times.size(), frames.size());
+  for (std::size_t k = 0; k < frames.size(); ++k) EXPECT_NEAR(dump_times[k], frames[k].time_s, 1e-12) << "dump frame " << k;
 }
 
 }  // namespace
