@@ -25,13 +25,10 @@ ViewerSinks add_viewer_sinks(RunConsumer& consumer, const Scene& scene, OutputDi
   ViewerSinks v;
   const std::vector<double>& heights = consumer.trackers().flow.heights_m();
   if (scene.output.vtk && !no_render) {
-    std::vector<PvdEntry> earlier;
-    int first = 0;
-    if (resumed_frame_times_s) {
-      earlier = resume_vtk_entries(out.path(), *resumed_frame_times_s);
-      first = static_cast<int>(resumed_frame_times_s->size());
-    }
-    auto s = std::make_unique<VtkOutput>(out, heights, first, std::move(earlier));
+    const std::vector<double> none;
+    const std::vector<double>& kept = resumed_frame_times_s ? *resumed_frame_times_s : none;
+    std::vector<PvdEntry> earlier = keep_vtk_frames(out.path(), kept);
+    auto s = std::make_unique<VtkOutput>(out, heights, static_cast<int>(kept.size()), std::move(earlier));
     v.vtk = s.get();
     consumer.add_sink(std::move(s));
   }

@@ -73,7 +73,7 @@ double VtkOutput::frame_write_median_s() const {
   return v[v.size() / 2];
 }
 
-std::vector<PvdEntry> resume_vtk_entries(const std::string& dir, const std::vector<double>& frame_times_s) {
+std::vector<PvdEntry> keep_vtk_frames(const std::string& dir, const std::vector<double>& frame_times_s) {
   namespace fs = std::filesystem;
   std::vector<PvdEntry> entries;
   for (std::size_t k = 0; k < frame_times_s.size(); ++k) {
@@ -84,7 +84,8 @@ std::vector<PvdEntry> resume_vtk_entries(const std::string& dir, const std::vect
   if (fs::is_directory(fs::path(dir) / "vtk"))
     for (const auto& e : fs::directory_iterator(fs::path(dir) / "vtk")) {
       const std::string n = e.path().filename().string();
-      if (n.rfind("frame_", 0) == 0 && std::atoi(n.c_str() + 6) >= static_cast<int>(frame_times_s.size()))
+      if (n.rfind("frame_", 0) == 0 && e.path().extension() == ".vtp" &&
+          std::atoi(n.c_str() + 6) >= static_cast<int>(frame_times_s.size()))
         fs::remove(e.path(), ec);
     }
   return entries;

@@ -42,8 +42,10 @@ class VtkOutput : public FrameSink {
   std::vector<double> write_s_;
 };
 
-// The collection entries of a resumed run: frames 0 … count − 1 whose .vtp is in DIR/vtk/, at their stored
-// times; any .vtp from index count on (written after the checkpoint) is removed, the resumed run rewrites them.
-std::vector<PvdEntry> resume_vtk_entries(const std::string& dir, const std::vector<double>& frame_times_s);
+// The frames of DIR/vtk/ a run keeps, as collection entries: frames 0 … count − 1 (a resumed run's frames
+// before its checkpoint, at their stored times) whose .vtp is there. Every other vtk/frame_*.vtp is removed:
+// those a resumed run writes again, and all of an earlier run's for a new run into a used folder
+// (frame_times_s empty), which would otherwise stay beside the new frames.
+std::vector<PvdEntry> keep_vtk_frames(const std::string& dir, const std::vector<double>& frame_times_s);
 
 }  // namespace silo::app

@@ -42,6 +42,9 @@ class ViewerFiles : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     the_run = fresh_dir("viewer-files");
+    // An earlier run's frame in the folder: removed, not listed beside the new ones.
+    fs::create_directories(the_run + "/vtk");
+    std::ofstream(the_run + "/vtk/frame_000999.vtp") << "old";
     const Result r = run_silo("run " + tiny() + " --quiet --out " + the_run + " --set output.lammps_dump=true");
     ASSERT_EQ(r.code, 0) << r.output;
   }
@@ -97,6 +100,7 @@ void expect_float_close(double vtk, double stored, const char* what, std::size_t
 
 TEST_F(ViewerFiles, OneVtpPerStoredFrameAtItsTime) {
   expect_collection_matches_store(the_run);
+  EXPECT_FALSE(fs::exists(the_run + "/vtk/frame_000999.vtp")) << "an earlier run's frame";
   EXPECT_EQ(read_pvd(the_run + "/frames.pvd").size(), 5u);  // tiny: frames at 0, 0.2, …, 0.8 s
 }
 
