@@ -40,6 +40,11 @@ foreach(layer ${SILO_LAYERS})
   endif()
 endforeach()
 
+# Install rules (README "Install"): only with the silo executable.
+if(TARGET silo)
+  include(${PROJECT_SOURCE_DIR}/cmake/install.cmake)
+endif()
+
 if(SILO_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -39,6 +39,7 @@ add_library(silo_app STATIC
   accuracy/accuracy_rungs.cpp
   accuracy/cmd_accuracy.cpp
   cmd_bench.cpp
+  data_dir.cpp
   cmd_run.cpp
   cmd_analyze.cpp
   cmd_gui.cpp

@@ -7,6 +7,7 @@
 
 #include "app/store/library.h"
 #include "app/commands.h"
+#include "app/data_dir.h"
 #include "app/replicas.h"
 #include "app/scene_file.h"
 #include "app/scene_keys.h"
@@ -32,6 +33,7 @@ CLI::Validator number_above(double lo, bool inclusive) {
 }
 const CLI::Validator kPositive = number_above(0, false);
 const CLI::Validator kNonNegative = number_above(0, true);
+const char* kSceneHelp = "scene file (TOML), or the name of an installed one (paper.toml in PREFIX/share/silo/scenes); none = the built-in default";
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -49,7 +51,7 @@ int main(int argc, char** argv) {
   RunOptions run;
   bool list_keys = false;
   auto* run_cmd = cli.add_subcommand("run", "run a scene end to end: settle, open the outlet, drain, measure, draw");
-  run_cmd->add_option("scene", run.scene, "scene file (TOML); none = the built-in default");
+  run_cmd->add_option("scene", run.scene, kSceneHelp);
   run_cmd->add_option("--set", run.sets, "override a scene key: --set key=value (e.g. E=1e6, G=2, D=10)");
   run_cmd->add_option("--out", run.out, "output folder (summary.json, run.h5, frames/, movie.mp4)")->capture_default_str();
   run_cmd->add_flag("--no-render", run.no_render, "no PNG frames, movie or VTK files (silo render writes them later)");
@@ -64,7 +66,7 @@ int main(int argc, char** argv) {
 
   BenchOptions bench;
   auto* bench_cmd = cli.add_subcommand("bench", "engine throughput of the flow phase, particle-steps/s, per phase");
-  bench_cmd->add_option("scene", bench.scene, "scene file (TOML); none = the built-in default");
+  bench_cmd->add_option("scene", bench.scene, kSceneHelp);
   bench_cmd->add_option("--set", bench.sets, "override a scene key: --set key=value");
   bench_cmd->add_option("--steps", bench.steps, "timed steps")->capture_default_str()->check(kPositive);
   bench_cmd->add_option("--warmup", bench.warmup, "untimed steps of flow first")->capture_default_str()->check(kNonNegative);
@@ -75,7 +77,7 @@ int main(int argc, char** argv) {
 
   AccuracyOptions acc;
   auto* acc_cmd = cli.add_subcommand("accuracy", "speed against error of the fidelity rungs (2d, mixed, contact dt) on one scene");
-  acc_cmd->add_option("scene", acc.scene, "scene file (TOML); none = the built-in default");
+  acc_cmd->add_option("scene", acc.scene, kSceneHelp);
   acc_cmd->add_option("--set", acc.sets, "override a scene key for the reference and every rung: --set key=value");
   acc_cmd->add_option("--rungs", acc.rungs,
                       "comma-separated rungs (reference,replica,contact_dt,2d,mixed,contact_dt+mixed,all); none = all");
@@ -107,7 +109,7 @@ int main(int argc, char** argv) {
 
   SweepOptions sweep;
   auto* sweep_cmd = cli.add_subcommand("sweep", "run every point of a sweep file (axes of scene keys, replicas) and tabulate them");
-  sweep_cmd->add_option("file", sweep.file, "SWEEP.toml (assets/sweeps/quick.toml, paper.toml)");
+  sweep_cmd->add_option("file", sweep.file, "SWEEP.toml (assets/sweeps/quick.toml, paper.toml; a bare name is also looked up in PREFIX/share/silo/sweeps)");
   sweep_cmd->add_option("--out", sweep.out, "output folder (default runs/sweep-NAME): points/LABEL/replica_K/, sweep.json, sweep.csv");
   sweep_cmd->add_option("--shard", sweep.shard, "run the share I of N (1 <= I <= N) of the points; default: all, or the SLURM array task");
   sweep_cmd->add_option("--merge", sweep.merge, "assemble the tables (sweep.json, sweep.shard-I-of-N.json) in these folders into --out (default the first)");
@@ -127,7 +129,7 @@ int main(int argc, char** argv) {
   std::string gui_scene;
   std::vector<std::string> gui_sets;
   auto* gui_cmd = cli.add_subcommand("gui", "explore a scene live in a window (needs a display)");
-  gui_cmd->add_option("scene", gui_scene, "scene file (TOML); none = the built-in default");
+  gui_cmd->add_option("scene", gui_scene, kSceneHelp);
   gui_cmd->add_option("--set", gui_sets, "override a scene key: --set key=value");
   std::string gui_script;
   gui_cmd->add_option("--script", gui_script, "scripted interaction, e.g. \"click:Open outlet;until:1.0;export:f.png;quit\"");
@@ -156,6 +158,13 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "silo: error: %s\n(silo --help, or silo SUBCOMMAND --help, lists the options)\n", e.what());
     return 2;
   }
+  // A bare name that is not a file here is looked up among the installed scenes and sweeps
+  // (PREFIX/share/silo/{scenes,sweeps}, app/data_dir.h): `silo run paper.toml` from any folder.
+  run.scene = find_data_file(run.scene, "scenes");
+  bench.scene = find_data_file(bench.scene, "scenes");
+  acc.scene = find_data_file(acc.scene, "scenes");
+  gui_scene = find_data_file(gui_scene, "scenes");
+  sweep.file = find_data_file(sweep.file, "sweeps");
   try {
     if (run_cmd->parsed()) {
       if (list_keys) {

@@ -153,3 +153,12 @@ if(TARGET silo)
   add_dependencies(test_app_lammps_spacetime silo)
   gtest_discover_tests(test_app_lammps_spacetime PROPERTIES LABELS app ENVIRONMENT "OMP_WAIT_POLICY=passive;DISPLAY=" DISCOVERY_TIMEOUT 30)
 endif()
+
+# Install (ctest -L install): cmake --install into a temporary prefix and the installed silo run from
+# another folder.
+if(TARGET silo)
+  add_test(NAME install_prefix
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR} $<TARGET_FILE:silo>)
+  set_tests_properties(install_prefix PROPERTIES LABELS install TIMEOUT 120 RESOURCE_LOCK silo_install
+                       ENVIRONMENT "OMP_WAIT_POLICY=passive;DISPLAY=")
+endif()
