@@ -40,9 +40,10 @@ foreach(layer ${SILO_LAYERS})
   endif()
 endforeach()
 
-# Install rules (README "Install"): only with the silo executable.
+# Install rules and the .deb (docs/packaging.md): only with the silo executable.
 if(TARGET silo)
   include(${PROJECT_SOURCE_DIR}/cmake/install.cmake)
+  include(${PROJECT_SOURCE_DIR}/cmake/package_deb.cmake)
 endif()
 
 if(SILO_BUILD_TESTS)

@@ -5,7 +5,7 @@
 #   P/share/doc/silo/README.md, docs/*.md, docs/images/   the docs, laid out as in the tree so their links work
 # silo finds P/share/silo from its own path (app/data_dir.h), so keep DATADIR = share next to BINDIR = bin.
 # At run time it also needs, from outside: ffmpeg in PATH (movies) and fonts-dejavu-core's DejaVuSans
-# (labels; render/scene_drawer.cpp).
+# (labels; render/scene_drawer.cpp): the .deb depends on both (cmake/package_deb.cmake).
 include(GNUInstallDirs)
 install(TARGETS silo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/scenes ${PROJECT_SOURCE_DIR}/assets/sweeps

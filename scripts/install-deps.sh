@@ -14,6 +14,7 @@ packages=(
   lammps openmpi-bin jq python3                          # the reference peer and the scripts of bench/
   python3-numpy python3-h5py                             # bench/lammps/record_spacetime.sh: LAMMPS spacetimes as HDF5
   python3-xarray python3-h5netcdf python3-matplotlib     # docs/python.md's example (ctest python_read_run_example)
+  dpkg-dev file                                          # the .deb: dpkg-shlibdeps finds its Depends (cmake/package_deb.cmake)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -154,11 +154,14 @@ if(TARGET silo)
   gtest_discover_tests(test_app_lammps_spacetime PROPERTIES LABELS app ENVIRONMENT "OMP_WAIT_POLICY=passive;DISPLAY=" DISCOVERY_TIMEOUT 30)
 endif()
 
-# Install (ctest -L install): cmake --install into a temporary prefix and the installed silo run from
-# another folder.
+# Install and package (ctest -L install; docs/packaging.md): cmake --install into a temporary prefix and
+# the installed silo run from another folder; cpack's .deb checked with dpkg-deb. One at a time
+# (RESOURCE_LOCK): both install the build tree.
 if(TARGET silo)
   add_test(NAME install_prefix
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR} $<TARGET_FILE:silo>)
-  set_tests_properties(install_prefix PROPERTIES LABELS install TIMEOUT 120 RESOURCE_LOCK silo_install
+  add_test(NAME install_deb_package
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package_test.sh ${CMAKE_CPACK_COMMAND} ${PROJECT_BINARY_DIR} $<TARGET_FILE:silo>)
+  set_tests_properties(install_prefix install_deb_package PROPERTIES LABELS install TIMEOUT 120 RESOURCE_LOCK silo_install
                        ENVIRONMENT "OMP_WAIT_POLICY=passive;DISPLAY=")
 endif()
