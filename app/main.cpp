@@ -123,7 +123,7 @@ int main(int argc, char** argv) {
   auto* scene_cmd = cli.add_subcommand("scene", "scene files: show what a scene file and --set resolve to");
   scene_cmd->require_subcommand(1);
   auto* show_cmd = scene_cmd->add_subcommand("show", "print the resolved scene as a scene file, each value with a comment saying where it came from");
-  show_cmd->add_option("scene", show.scene, "scene file (TOML); none = the built-in default");
+  show_cmd->add_option("scene", show.scene, kSceneHelp);
   show_cmd->add_option("--set", show.sets, "override a scene key: --set key=value");
 
   std::string gui_scene;
@@ -164,6 +164,7 @@ int main(int argc, char** argv) {
   bench.scene = find_data_file(bench.scene, "scenes");
   acc.scene = find_data_file(acc.scene, "scenes");
   gui_scene = find_data_file(gui_scene, "scenes");
+  show.scene = find_data_file(show.scene, "scenes");
   sweep.file = find_data_file(sweep.file, "sweeps");
   try {
     if (run_cmd->parsed()) {

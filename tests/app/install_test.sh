@@ -14,7 +14,7 @@ fail() { echo "FAIL: $*"; exit 1; }
 "$cmake" --install "$build" --prefix "$prefix" > "$tmp/install.log" 2>&1 || { cat "$tmp/install.log"; fail "cmake --install"; }
 for f in bin/silo share/silo/scenes/default.toml share/silo/scenes/paper.toml share/silo/sweeps/quick.toml \
          share/silo/examples/tiny.toml share/doc/silo/README.md share/doc/silo/docs/store.md \
-         share/doc/silo/docs/images/default_frame_t10s.png; do
+         share/doc/silo/docs/images/default_frame_t10s.png share/doc/silo/docs/examples/read_run.py; do
   [[ -f "$prefix/$f" ]] || fail "cmake --install did not put $f into the prefix"
 done
 [[ -x "$prefix/bin/silo" ]] || fail "bin/silo is not executable"
@@ -27,7 +27,8 @@ version=$("$prefix/bin/silo" --version) || fail "installed silo --version"
 "$prefix/bin/silo" run paper.toml --list-keys > keys.txt 2>&1 || { cat keys.txt; fail "installed silo run paper.toml --list-keys"; }
 grep -qF "$prefix/share/silo/scenes/paper.toml" keys.txt || { head -3 keys.txt; fail "not the installed paper.toml"; }
 grep -Eq "^count = 30000" keys.txt || fail "paper.toml's 30000 spheres not listed"
-"$prefix/bin/silo" run paper --list-keys > /dev/null 2>&1 || fail "bare name without .toml not found"
+"$prefix/bin/silo" scene show hard_soft_20g > show.txt 2>&1 || { cat show.txt; fail "installed silo scene show hard_soft_20g (no .toml)"; }
+grep -qF "$prefix/share/silo/scenes/hard_soft_20g.toml" show.txt || { head -3 show.txt; fail "not the installed hard_soft_20g.toml"; }
 # The build tree's binary has no installed data: the same name is an unreadable file there (exit 2).
 "$built_silo" run paper.toml --list-keys > built.txt 2>&1
 [[ $? -eq 2 ]] || fail "the build tree's silo found paper.toml in $PWD"
