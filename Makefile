@@ -5,7 +5,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: deps configure build demo test test-tsan bench clean
+.PHONY: deps configure build demo test test-tsan test-asan fuzz bench clean
 
 deps:
 	./scripts/install-deps.sh
@@ -22,6 +22,8 @@ demo: build
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 	$(MAKE) test-tsan
+	$(MAKE) test-asan
+	$(MAKE) fuzz
 
 bench: build
 	./$(BUILD)/app/silo bench assets/scenes/paper.toml --steps 2000 --threads $(JOBS)
@@ -34,3 +36,18 @@ test-tsan: deps
 	cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSILO_TSAN=ON
 	cmake --build build-tsan --target test_app_pipeline -j $(JOBS)
 	TSAN_OPTIONS=halt_on_error=1 ./build-tsan/tests/app/test_app_pipeline --gtest_repeat=5
+
+# The sim, analysis and app suites under AddressSanitizer + UndefinedBehaviorSanitizer (issue 15;
+# docs/hardening.md): any report fails the test that made it.
+ASAN_SUITES = sim_tests silo_analysis_tests test_app_pipeline test_app_store test_app_cli silo
+test-asan: deps
+	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSILO_ASAN=ON
+	cmake --build build-asan --target $(ASAN_SUITES) -j $(JOBS)
+	./scripts/run-asan-suites.sh build-asan
+
+# The libFuzzer targets (clang-14), each for FUZZ_SECONDS on its seed corpus (docs/hardening.md).
+FUZZ_SECONDS ?= 60
+fuzz: deps
+	CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSILO_FUZZ=ON -DSILO_BUILD_TESTS=OFF
+	cmake --build build-fuzz --target fuzz_scene fuzz_checkpoint fuzz_store -j $(JOBS)
+	./scripts/run-fuzzers.sh build-fuzz $(FUZZ_SECONDS)

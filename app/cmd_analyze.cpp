@@ -26,6 +26,7 @@
 #include "app/sampling.h"
 #include "app/scene_file.h"
 #include "app/store/analysis_bridge.h"
+#include "app/store/store_probe.h"
 #include "app/store/store_reader.h"
 #include "app/store_output.h"
 
@@ -102,6 +103,7 @@ struct FileAnalysis {
 FileAnalysis analyze_file(const AnalyzeOptions& o) {
   FileAnalysis a;
   const std::string& file = o.file;
+  store::refuse_if_reading_crashes(file, store::read_for_analysis);  // damaged metadata can crash HDF5 (app/store/store_probe.h)
   store::StoreReader reader(file);  // StoreError names the file and what is missing
   store::SpacetimeData data = reader.read_spacetime();
   a.warning = data.warning;

@@ -13,6 +13,7 @@
 #include "app/run_consumer.h"
 #include "app/scene_file.h"
 #include "app/store/analysis_bridge.h"
+#include "app/store/store_probe.h"
 #include "app/store/store_reader.h"
 #include "app/scene_file.h"
 #include "app/scene_keys.h"
@@ -24,6 +25,7 @@ namespace silo::app {
 
 int render_command(const GlobalOptions& g, const std::string& file, const std::string& out_dir,
                    const std::vector<std::string>& sets) {
+  store::refuse_if_reading_crashes(file, store::read_for_render);  // damaged metadata can crash HDF5 (app/store/store_probe.h)
   store::StoreReader reader(file);
   if (!reader.written_by_silo()) throw std::runtime_error(file + ": not a silo run file (no /scene written by silo); nothing to render");
   Scene scene = scene_from_store(reader, file);

@@ -34,6 +34,7 @@
 #include "app/sinks.h"
 #include "app/store_output.h"
 #include "app/store/analysis_bridge.h"
+#include "app/store/store_probe.h"
 #include "app/store/store_reader.h"
 #include "app/summary.h"
 #include "app/vtk_output.h"
@@ -141,6 +142,7 @@ ResumeState read_resume(const RunOptions& o) {
                                "): the checkpoint was made under the run's own scene; only protocol.drain_time_s and "
                                "the output.* and render.* keys can be set; start a new run for other values");
   }
+  store::refuse_if_reading_crashes(o.resume);  // damaged metadata can crash HDF5 (app/store/store_probe.h)
   store::StoreReader reader(o.resume);
   if (!reader.has_checkpoint()) throw std::runtime_error(o.resume + ": no /checkpoint to resume from");
   r.scene = scene_from_store(reader, o.resume);

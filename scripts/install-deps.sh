@@ -15,6 +15,7 @@ packages=(
   python3-numpy python3-h5py                             # bench/lammps/record_spacetime.sh: LAMMPS spacetimes as HDF5
   python3-xarray python3-h5netcdf python3-matplotlib     # docs/python.md's example (ctest python_read_run_example)
   dpkg-dev file                                          # the .deb: dpkg-shlibdeps finds its Depends (cmake/package_deb.cmake)
+  clang-14 libclang-rt-14-dev libomp-14-dev              # make fuzz: libFuzzer targets (fuzz/), clang's OpenMP
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -13,14 +13,9 @@ namespace silo::sim {
 namespace {
 
 // "silocp03": 02 had no checksum, 01 an unused protocol phase after the outlet flag.
-constexpr std::uint64_t kMagic = 0x73696c6f63703033ULL;
+constexpr std::uint64_t kMagic = kCheckpointMagic;
 
-// FNV-1a, 64 bit, over the bytes between the magic and the checksum: any flipped byte changes it.
-std::uint64_t fnv1a(const char* p, std::size_t n) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (std::size_t i = 0; i < n; ++i) h = (h ^ static_cast<unsigned char>(p[i])) * 0x100000001b3ULL;
-  return h;
-}
+std::uint64_t fnv1a(const char* p, std::size_t n) { return checkpoint_body_checksum(p, n); }
 
 template <class T>
 void put(std::ostream& f, const T& v) { f.write(reinterpret_cast<const char*>(&v), sizeof v); }
@@ -48,6 +43,13 @@ void each_vector(Checkpoint& c, F&& f) {
 }
 
 }  // namespace
+
+// FNV-1a, 64 bit, over the bytes between the magic and the checksum: any flipped byte changes it.
+std::uint64_t checkpoint_body_checksum(const char* p, std::size_t n) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (std::size_t i = 0; i < n; ++i) h = (h ^ static_cast<unsigned char>(p[i])) * 0x100000001b3ULL;
+  return h;
+}
 
 void write_checkpoint_binary(const std::string& path, const Checkpoint& cp) {
   // The body in memory first, so that its checksum can follow it.

@@ -105,7 +105,7 @@ void Engine::pair_forces_t() {
         Vec8 va, vc;
         load8(va, &a.x);
         load8(vc, &c.x);
-        e[r] = __builtin_shuffle(va - vc, va + vc, Idx8{0, 1, 2, 3, 4, 5, 14, 15});
+        e[r] = SILO_SHUFFLE8(va - vc, va + vc, 0, 1, 2, 3, 4, 5, 14, 15);
         b.wz_sum[g + r] = wz[pi[q0 + l]] + wz[pj[q0 + l]];
       }
       transpose8(e);

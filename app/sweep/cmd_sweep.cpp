@@ -180,7 +180,9 @@ nlohmann::json read_summary(const fs::path& p) {
 
 int sweep_command(const GlobalOptions& g, const SweepOptions& o) {
   const SweepSpec spec = read_sweep(o.file);  // every point checked before anything runs
-  const auto [shard_i, shard_n] = shard_of(o);
+  // (not a structured binding: the lambdas below capture these, which clang 14, the fuzz build, refuses)
+  const std::pair<int, int> shard = shard_of(o);
+  const int shard_i = shard.first, shard_n = shard.second;
   const std::vector<SweepPoint> all = sweep_points(spec);
   const std::vector<SweepPoint> mine = shard_points(all, shard_i, shard_n);
   const fs::path out = o.out.empty() ? fs::path("runs") / ("sweep-" + spec.name) : fs::path(o.out);

@@ -15,6 +15,7 @@
 #include "app/memory_budget.h"
 #include "app/packing_cache.h"
 #include "app/sampling.h"
+#include "app/store/store_probe.h"
 #include "app/scene_file.h"
 #include "cli_support.h"
 
@@ -150,4 +151,17 @@ TEST(Limits, TooFewHeightBinsAreRefusedBeforeSettling) {
   EXPECT_NE(r.output.find("leave at least 8 height bins in the silo (at most silo.height_m / 8 = 1.5 m)"), std::string::npos)
       << r.output;
   EXPECT_EQ(r.output.find("settle"), std::string::npos) << r.output;
+}
+
+// Debian's HDF5 1.10.8 segfaults on this mutation of a real run.h5 (found by fuzz/fuzz_store.cpp: a
+// SEGV in H5A__close). Read in a child first (app/store/store_probe.h), it is a message, not a crash of
+// silo; and the commands whose own reads survive it (silo analyze here) still work.
+TEST(Limits, AFileThatCrashesHdf5IsRefusedAndAnalyzeStillReadsWhatItCan) {
+  const std::string file = std::string(SILO_SOURCE_DIR) + "/tests/data/damaged/hdf5_segv_in_H5A__close.h5";
+  const auto crash = silo::store::crash_reading(file);
+  ASSERT_TRUE(crash.has_value()) << "the whole file should crash HDF5 in the child";
+  EXPECT_NE(crash->find("HDF5 crashed reading it (signal 11"), std::string::npos) << *crash;
+  EXPECT_FALSE(silo::store::crash_reading(file, silo::store::read_for_analysis).has_value());
+  const auto r = run_silo("analyze " + file);
+  EXPECT_EQ(r.code, 0) << r.output;
 }
