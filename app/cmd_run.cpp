@@ -160,7 +160,9 @@ ResumeState read_resume(const RunOptions& o) {
   r.field = std::move(field);
   for (std::size_t k = 0; k < r.checkpoint.exit_tag.size(); ++k)
     r.exits.push_back({r.checkpoint.exit_tag[k], r.checkpoint.exit_time_s[k]});
-  const auto* frames_at_checkpoint = store::find_attribute(reader.read_checkpoint_attributes(), "frames");
+  // (kept in a named vector: a pointer into the temporary one dangled, found by make test-asan)
+  const std::vector<store::Attribute> checkpoint_attributes = reader.read_checkpoint_attributes();
+  const auto* frames_at_checkpoint = store::find_attribute(checkpoint_attributes, "frames");
   const std::int64_t kept = frames_at_checkpoint && std::holds_alternative<std::int64_t>(*frames_at_checkpoint)
                                 ? std::get<std::int64_t>(*frames_at_checkpoint)
                                 : 0;

@@ -81,7 +81,9 @@ MemoryEstimate estimate_run_memory(const Scene& s, bool draws_frames) {
   const double n_bins = std::max(8.0, std::ceil(s.sim.height_m / s.output.bin_height_m));
   // Trackers: linear in the bins (a + b·n), from two sizes built here.
   const double t256 = tracker_bytes_at(s, 256), t512 = tracker_bytes_at(s, 512);
-  const double per_bin = std::max(0.0, (t512 - t256) / 256.0);
+  // Under AddressSanitizer (make test-asan) glibc's mallinfo2 sees none of the heap: the value measured
+  // on this build's Release binary stands in (docs/bench.md, "Memory a run needs").
+  const double per_bin = t512 > t256 ? (t512 - t256) / 256.0 : kTrackerBytesPerBinMeasured;
   const double fixed = std::max(0.0, t256 - 256.0 * per_bin);
   std::ostringstream what;
   what.precision(3);

@@ -41,6 +41,10 @@ inline constexpr double kPerParticleBytes = 2048;
 // silo's code, VTK, OSMesa and HDF5 mapped in, before any scene: 108 MB RSS on the 300-sphere tiny scene.
 inline constexpr double kProgramBytes = 100e6;
 
+// The two trackers' bytes per height bin, as measured on the Release build (47.7 kB, 18 Dec 2026):
+// used where the heap cannot be read (sanitizer builds).
+inline constexpr double kTrackerBytesPerBinMeasured = 47.7e3;
+
 // draws_frames: the run renders frames (PNG, movie or the GUI) and keeps the live spacetime panel.
 MemoryEstimate estimate_run_memory(const Scene& scene, bool draws_frames);
 

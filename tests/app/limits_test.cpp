@@ -44,6 +44,9 @@ const MemoryItem& item_named(const MemoryEstimate& e, const std::string& start) 
 // The trackers' part is extrapolated from 256 and 512 bins; built at 3000 bins they must take what the
 // line says (within 10 %), or the estimate is not linear where it claims to be.
 TEST(MemoryBudget, TheTrackersEstimateMatchesTheirHeapAtThreeThousandBins) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer's allocator is invisible to mallinfo2; the Release suite checks this";
+#endif
   Scene s = load_scene(tiny(), {"silo.height_m=3000", "particles.count=100"});
   const MemoryEstimate e = estimate_run_memory(s, false);
   const double estimated = item_named(e, "the wave trackers").bytes;
