@@ -34,6 +34,7 @@
 #include "app/sinks.h"
 #include "app/store_output.h"
 #include "app/store/analysis_bridge.h"
+#include "app/store/store_probe.h"
 #include "app/store/store_reader.h"
 #include "app/summary.h"
 #include "app/vtk_output.h"
@@ -141,6 +142,7 @@ ResumeState read_resume(const RunOptions& o) {
                                "): the checkpoint was made under the run's own scene; only protocol.drain_time_s and "
                                "the output.* and render.* keys can be set; start a new run for other values");
   }
+  store::refuse_if_reading_crashes(o.resume);  // damaged metadata can crash HDF5 (app/store/store_probe.h)
   store::StoreReader reader(o.resume);
   if (!reader.has_checkpoint()) throw std::runtime_error(o.resume + ": no /checkpoint to resume from");
   r.scene = scene_from_store(reader, o.resume);
@@ -158,7 +160,9 @@ ResumeState read_resume(const RunOptions& o) {
   r.field = std::move(field);
   for (std::size_t k = 0; k < r.checkpoint.exit_tag.size(); ++k)
     r.exits.push_back({r.checkpoint.exit_tag[k], r.checkpoint.exit_time_s[k]});
-  const auto* frames_at_checkpoint = store::find_attribute(reader.read_checkpoint_attributes(), "frames");
+  // (kept in a named vector: a pointer into the temporary one dangled, found by make test-asan)
+  const std::vector<store::Attribute> checkpoint_attributes = reader.read_checkpoint_attributes();
+  const auto* frames_at_checkpoint = store::find_attribute(checkpoint_attributes, "frames");
   const std::int64_t kept = frames_at_checkpoint && std::holds_alternative<std::int64_t>(*frames_at_checkpoint)
                                 ? std::get<std::int64_t>(*frames_at_checkpoint)
                                 : 0;

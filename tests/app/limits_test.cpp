@@ -15,6 +15,7 @@
 #include "app/memory_budget.h"
 #include "app/packing_cache.h"
 #include "app/sampling.h"
+#include "app/store/store_probe.h"
 #include "app/scene_file.h"
 #include "cli_support.h"
 
@@ -43,6 +44,9 @@ const MemoryItem& item_named(const MemoryEstimate& e, const std::string& start) 
 // The trackers' part is extrapolated from 256 and 512 bins; built at 3000 bins they must take what the
 // line says (within 10 %), or the estimate is not linear where it claims to be.
 TEST(MemoryBudget, TheTrackersEstimateMatchesTheirHeapAtThreeThousandBins) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer's allocator is invisible to mallinfo2; the Release suite checks this";
+#endif
   Scene s = load_scene(tiny(), {"silo.height_m=3000", "particles.count=100"});
   const MemoryEstimate e = estimate_run_memory(s, false);
   const double estimated = item_named(e, "the wave trackers").bytes;
@@ -132,4 +136,35 @@ TEST(Limits, OrphanedCacheTemporariesAreRemovedAndLiveOnesKept) {
   EXPECT_FALSE(fs::exists(dead));
   EXPECT_TRUE(fs::exists(live)) << "this process is alive: its temporary may be in use";
   EXPECT_TRUE(fs::exists(other));
+}
+
+// `silo run /dev/zero` read for ever; a device or a pipe is refused unread.
+TEST(Limits, ADeviceAsTheSceneIsRefusedUnread) {
+  const auto r = run_silo("run /dev/zero --no-render --out " + fresh_dir("limits-dev"));
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("/dev/zero: not a regular file"), std::string::npos) << r.output;
+}
+
+// Fewer than 8 height bins were refused by the wave tracker only after the settle ("WaveTracker: need at
+// least 8 increasing height bins", found while making the fuzzers' seeds).
+TEST(Limits, TooFewHeightBinsAreRefusedBeforeSettling) {
+  const auto r = run_silo("run " + tiny() + " --set silo.height_m=12 --set output.bin_height_m=2 --no-render --out " +
+                          fresh_dir("limits-bins"));
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("leave at least 8 height bins in the silo (at most silo.height_m / 8 = 1.5 m)"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("settle"), std::string::npos) << r.output;
+}
+
+// Debian's HDF5 1.10.8 segfaults on this mutation of a real run.h5 (found by fuzz/fuzz_store.cpp: a
+// SEGV in H5A__close). Read in a child first (app/store/store_probe.h), it is a message, not a crash of
+// silo; and the commands whose own reads survive it (silo analyze here) still work.
+TEST(Limits, AFileThatCrashesHdf5IsRefusedAndAnalyzeStillReadsWhatItCan) {
+  const std::string file = std::string(SILO_SOURCE_DIR) + "/tests/data/damaged/hdf5_segv_in_H5A__close.h5";
+  const auto crash = silo::store::crash_reading(file);
+  ASSERT_TRUE(crash.has_value()) << "the whole file should crash HDF5 in the child";
+  EXPECT_NE(crash->find("HDF5 crashed reading it (signal 11"), std::string::npos) << *crash;
+  EXPECT_FALSE(silo::store::crash_reading(file, silo::store::read_for_analysis).has_value());
+  const auto r = run_silo("analyze " + file);
+  EXPECT_EQ(r.code, 0) << r.output;
 }
