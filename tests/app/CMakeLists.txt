@@ -165,3 +165,11 @@ if(TARGET silo)
   set_tests_properties(install_prefix install_deb_package PROPERTIES LABELS install TIMEOUT 120 RESOURCE_LOCK silo_install
                        ENVIRONMENT "OMP_WAIT_POLICY=passive;DISPLAY=")
 endif()
+
+# docs/guide.md's list of every scene key is generated from the key table (scripts/update-guide-keys.sh):
+# this fails when a key, its default or its help changes without the guide.
+if(TARGET silo)
+  add_test(NAME guide_keys_current
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/update-guide-keys.sh $<TARGET_FILE:silo> ${PROJECT_SOURCE_DIR}/docs/guide.md --check)
+  set_tests_properties(guide_keys_current PROPERTIES LABELS app TIMEOUT 30)
+endif()
