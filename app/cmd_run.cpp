@@ -83,9 +83,50 @@ namespace {
 // encoder settings) into movie.mp4. Returns a warning, or "" when joined or when there was nothing to join.
 const char* kMovieBefore = "movie.before-resume.mp4";
 
-void set_movie_aside(const std::filesystem::path& dir) {
+// dir/first then dir/second into dir/out (ffmpeg's concat demuxer, streams copied); true if written.
+bool concat_movies(const std::filesystem::path& dir, const std::string& first, const std::string& second,
+                   const std::string& out) {
   std::error_code ec;
-  if (std::filesystem::exists(dir / "movie.mp4")) std::filesystem::rename(dir / "movie.mp4", dir / kMovieBefore, ec);
+  const auto list = dir / "movie.concat.txt";
+  {
+    std::ofstream f(list);
+    f << "file '" << first << "'\nfile '" << second << "'\n";
+  }
+  const std::string cmd = "cd '" + dir.string() + "' && ffmpeg -loglevel error -y -f concat -safe 0 -i movie.concat.txt -c copy '" +
+                          out + "' > /dev/null 2>&1";
+  const int rc = std::system(cmd.c_str());
+  std::filesystem::remove(list, ec);
+  if (rc == 0 && std::filesystem::exists(dir / out)) return true;
+  std::filesystem::remove(dir / out, ec);
+  return false;
+}
+
+// The movie before the stop is movie.mp4 if that run ended, or movie.partial.mp4 if it was killed
+// (ffmpeg finishes the file when its pipe closes), after the part set aside by an earlier resume if that
+// one was killed too. It is cut to the frames stored up to the checkpoint, because the resumed run draws
+// the later ones again (bench/soak.sh found a killed run's part dropped and the frames after its
+// checkpoint twice).
+void set_movie_aside(const std::filesystem::path& dir, std::size_t frames_kept) {
+  std::error_code ec;
+  const std::filesystem::path before = dir / kMovieBefore;
+  std::string src = "movie.mp4";
+  if (!std::filesystem::exists(dir / src)) src = "movie.partial.mp4";
+  if (!std::filesystem::exists(dir / src)) return;
+  if (std::filesystem::exists(before) && concat_movies(dir, kMovieBefore, src, "movie.chain.mp4")) {
+    std::filesystem::remove(dir / src, ec);
+    src = "movie.chain.mp4";
+  }
+  const std::string cut = "ffmpeg -loglevel error -y -i '" + (dir / src).string() + "' -frames:v " +
+                          std::to_string(frames_kept) + " -c copy '" + (dir / "movie.cut.mp4").string() + "' > /dev/null 2>&1";
+  if (frames_kept == 0) {
+    std::filesystem::remove(dir / src, ec);  // nothing was stored before the checkpoint
+    std::filesystem::remove(before, ec);
+  } else if (std::system(cut.c_str()) == 0 && std::filesystem::exists(dir / "movie.cut.mp4")) {
+    std::filesystem::remove(dir / src, ec);
+    std::filesystem::rename(dir / "movie.cut.mp4", before, ec);
+  } else {
+    std::filesystem::rename(dir / src, before, ec);  // uncut: better a repeated stretch than a lost one
+  }
 }
 
 std::string join_movies(const std::filesystem::path& dir) {
@@ -96,19 +137,9 @@ std::string join_movies(const std::filesystem::path& dir) {
     std::filesystem::rename(before, after, ec);
     return "";
   }
-  const auto list = dir / "movie.concat.txt", joined = dir / "movie.joined.mp4";
-  {
-    std::ofstream f(list);
-    f << "file '" << kMovieBefore << "'\nfile 'movie.mp4'\n";
-  }
-  const std::string cmd = "cd '" + dir.string() + "' && ffmpeg -loglevel error -y -f concat -safe 0 -i movie.concat.txt -c copy movie.joined.mp4 2>&1";
-  const int rc = std::system(cmd.c_str());
-  std::filesystem::remove(list, ec);
-  if (rc != 0 || !std::filesystem::exists(joined)) {
-    std::filesystem::remove(joined, ec);
-    return std::string("movie.mp4 holds the resumed part only (joining it to ") + kMovieBefore + " failed: ffmpeg status " +
-           std::to_string(rc) + ")";
-  }
+  const auto joined = dir / "movie.joined.mp4";
+  if (!concat_movies(dir, kMovieBefore, "movie.mp4", "movie.joined.mp4"))
+    return std::string("movie.mp4 holds the resumed part only (joining it to ") + kMovieBefore + " failed)";
   std::filesystem::rename(joined, after, ec);
   if (ec) return "cannot rename movie.joined.mp4 to movie.mp4: " + ec.message();
   std::filesystem::remove(before, ec);
@@ -251,18 +282,24 @@ int run_command(const GlobalOptions& g, const RunOptions& o) {
     consumer.add_sink(std::make_unique<StoreOutput>(scene, resume->store_path, run.heights_m()));
   else
     consumer.add_sink(std::make_unique<StoreOutput>(scene, out, run.heights_m()));
-  // A resumed run's PNGs continue the numbering after the frames already in the folder (they used to
-  // start at 0 again and overwrite them).
+  // A resumed run's PNGs continue the numbering from the frames stored up to its checkpoint (they used
+  // to start at 0 again and overwrite them); PNGs numbered past that were drawn after the checkpoint by
+  // a run that was then killed, and are drawn again (bench/soak.sh found them twice).
   int first_frame = 0;
-  if (resume && std::filesystem::is_directory(std::filesystem::path(out.path()) / "frames"))
-    for (const auto& f : std::filesystem::directory_iterator(std::filesystem::path(out.path()) / "frames")) {
+  if (resume) {
+    first_frame = static_cast<int>(resume->frame_times_s.size());
+    const std::filesystem::path frames_dir = std::filesystem::path(out.path()) / "frames";
+    std::error_code ec;
+    for (const auto& f : std::filesystem::directory_iterator(frames_dir, ec)) {
       const std::string n = f.path().filename().string();
-      if (n.rfind("frame_", 0) == 0 && f.path().extension() == ".png") first_frame = std::max(first_frame, std::atoi(n.c_str() + 6) + 1);
+      if (n.rfind("frame_", 0) == 0 && f.path().extension() == ".png" && std::atoi(n.c_str() + 6) >= first_frame)
+        std::filesystem::remove(f.path(), ec);
     }
+  }
   if (!resume)
     if (const int stale = out.remove_earlier_frames(); stale > 0)
       progress.message("removed " + std::to_string(stale) + " PNG frames of an earlier run from " + out.path() + "/frames");
-  if (resume && !o.no_render) set_movie_aside(out.path());
+  if (resume && !o.no_render) set_movie_aside(out.path(), resume->frame_times_s.size());
   RenderOutput* renderer = add_render_sink(consumer, scene, out, o.no_render, progress, first_frame);
   const ViewerSinks viewers = add_viewer_sinks(consumer, scene, out, o.no_render, resume ? &resume->frame_times_s : nullptr);
   if (resume) {

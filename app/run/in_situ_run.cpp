@@ -21,7 +21,11 @@ InSituRun::InSituRun(const Scene& scene, std::unique_ptr<sim::Engine> engine, Ru
   first_step_ = engine_->step_count();
   exits_published_ = engine_->exits().size();
   const auto& draws = schedule_.draw_steps;
-  while (next_draw_ < draws.size() && draws[next_draw_] < first_step_) ++next_draw_;
+  // A resumed run does not draw the frame at its first step again: that one was stored with the
+  // checkpoint it resumes from (it was published twice, bench/soak.sh).
+  const bool resumed = !schedule_.sample_at_start;
+  while (next_draw_ < draws.size() && (draws[next_draw_] < first_step_ || (resumed && draws[next_draw_] == first_step_)))
+    ++next_draw_;
   const auto& packings = schedule_.packing_steps;
   while (next_packing_ < packings.size() && packings[next_packing_] < first_step_) ++next_packing_;
 }

@@ -47,7 +47,7 @@ endif()
 if(TARGET silo)
   add_executable(test_app_cli scene_file_test.cpp cli_test.cpp cli_files_test.cpp accuracy_cli_test.cpp settle_cache_test.cpp sweep_test.cpp
                  golden_hash_test.cpp golden_run_test.cpp replicas_cli_test.cpp store_checksum_test.cpp full_disk_test.cpp
-                 cli_traps_test.cpp limits_test.cpp cli_store_format_test.cpp
+                 cli_traps_test.cpp limits_test.cpp cli_store_format_test.cpp resume_kill_test.cpp
                  ${PROJECT_SOURCE_DIR}/tests/render/image_compare.cpp)
   target_include_directories(test_app_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests/render)
   target_link_libraries(test_app_cli PRIVATE silo_app HDF5::HDF5 GTest::gtest_main)
