@@ -26,6 +26,10 @@ dt="$("$silo" run --list-keys | sed -n 's/^dt_s = \([0-9.e+-]*\).*/\1/p' | head 
 drain="$(/usr/bin/python3 -c "print($steps * $dt)")"
 echo "soak: $steps steps of dt = $dt s: a drain of $drain s, $kills kills, into $out (seed $seed)"
 rm -rf "$out"; mkdir -p "$out"
+# Settle once first (the packing is cached), so that the kills land in the drain and not in a settle that
+# a kill would throw away each time.
+"$silo" --quiet run --no-render --set protocol.drain_time_s=0.01 --out "$out/settle" > /dev/null 2>&1
+rm -rf "$out/settle"
 rss="$out/rss.csv"; echo "wall_s,segment,rss_kb" > "$rss"
 t0=$(date +%s.%N)
 run_segment() {  # $1 = segment, rest = silo arguments; $kill_after = seconds (0 = let it finish)
