@@ -46,8 +46,9 @@ test-asan: deps
 	./scripts/run-asan-suites.sh build-asan
 
 # The libFuzzer targets (clang-14), each for FUZZ_SECONDS on its seed corpus (docs/hardening.md).
-FUZZ_SECONDS ?= 60
+FUZZ_SECONDS ?= 120
+FUZZ_SEED ?= 1
 fuzz: deps
 	CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSILO_FUZZ=ON -DSILO_BUILD_TESTS=OFF
 	cmake --build build-fuzz --target fuzz_scene fuzz_checkpoint fuzz_store -j $(JOBS)
-	./scripts/run-fuzzers.sh build-fuzz $(FUZZ_SECONDS)
+	FUZZ_SEED=$(FUZZ_SEED) ./scripts/run-fuzzers.sh build-fuzz $(FUZZ_SECONDS)
