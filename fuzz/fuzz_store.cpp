@@ -22,7 +22,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::fwrite(data, 1, size, f);
     std::fclose(f);
   }
-  if (silo::store::crash_reading(path)) return 0;  // refused: HDF5 crashed on it in the child
+  // Refused: HDF5 crashed on it in the child, or read it for more than 5 s (a sound file of this size
+  // takes 50 ms; libFuzzer's own limit is 20 s).
+  if (silo::store::crash_reading(path, silo::store::read_everything, 5.0)) return 0;
   try {
     silo::store::read_everything(silo::store::StoreReader(path));
   } catch (const silo::store::StoreError&) {

@@ -4,8 +4,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <thread>
 
 #include "app/store/layout.h"
 #include "app/store/store_error.h"
@@ -37,7 +42,42 @@ void read_for_analysis(const StoreReader& r) {
   (void)r.read_exits();
 }
 
-std::optional<std::string> crash_reading(const std::filesystem::path& path, const StoreReads& reads) {
+double read_time_limit_s(std::uintmax_t bytes) {
+  if (const char* env = std::getenv("SILO_READ_TIME_LIMIT_S")) {  // tests, and very slow disks
+    char* end = nullptr;
+    const double v = std::strtod(env, &end);
+    if (end != env && *end == '\0' && v > 0.0 && v < 1e6) return v;
+  }
+  return 30.0 + static_cast<double>(bytes) / 10.0e6;
+}
+
+namespace {
+
+// Waits for `child` up to `limit_s`; kills it past that. True if it ended by itself (status filled).
+bool wait_or_kill(pid_t child, double limit_s, int& status) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(limit_s);
+  auto pause = std::chrono::microseconds(200);
+  for (;;) {
+    const pid_t done = waitpid(child, &status, WNOHANG);
+    if (done == child) return true;
+    if (done < 0 && errno != EINTR) return true;  // no such child any more: treat as ended
+    if (std::chrono::steady_clock::now() >= deadline) break;
+    std::this_thread::sleep_for(pause);
+    pause = std::min(pause * 2, std::chrono::microseconds(20000));
+  }
+  kill(child, SIGKILL);
+  while (waitpid(child, &status, 0) < 0 && errno == EINTR) {
+  }
+  return false;
+}
+
+}  // namespace
+
+std::optional<std::string> crash_reading(const std::filesystem::path& path, const StoreReads& reads,
+                                         std::optional<double> time_limit_s) {
+  std::error_code size_error;
+  const std::uintmax_t bytes = std::filesystem::file_size(path, size_error);
+  const double limit_s = time_limit_s.value_or(read_time_limit_s(size_error ? 0 : bytes));
   const pid_t child = fork();
   if (child < 0) return std::nullopt;  // no child to spare: read it in process, as before
   if (child == 0) {
@@ -55,7 +95,11 @@ std::optional<std::string> crash_reading(const std::filesystem::path& path, cons
     _exit(code);  // no atexit handlers, no HDF5 shutdown of the parent's state
   }
   int status = 0;
-  while (waitpid(child, &status, 0) < 0 && errno == EINTR) {
+  if (!wait_or_kill(child, limit_s, status)) {
+    char limit[32];
+    std::snprintf(limit, sizeof limit, "%.0f", limit_s);
+    return "cannot read '" + path.string() + "': HDF5 did not finish reading it within " + limit +
+           " s (a sound file of its size takes a few seconds); its HDF5 metadata is damaged, so the file cannot be used";
   }
   if (WIFEXITED(status) && (WEXITSTATUS(status) == 0 || WEXITSTATUS(status) == 2)) return std::nullopt;
   const std::string how = WIFSIGNALED(status)

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -167,4 +168,21 @@ TEST(Limits, AFileThatCrashesHdf5IsRefusedAndAnalyzeStillReadsWhatItCan) {
   EXPECT_FALSE(silo::store::crash_reading(file, silo::store::read_for_analysis).has_value());
   const auto r = run_silo("analyze " + file);
   EXPECT_EQ(r.code, 0) << r.output;
+}
+
+// On this mutation (found by fuzz/fuzz_store.cpp: a damaged global heap behind a string attribute of
+// /scene) Debian's HDF5 reads for ever inside H5HG_read. The child that reads it first is killed at its
+// time limit and the file is refused; `silo analyze`, whose own reads meet the same attribute, exits 2.
+TEST(Limits, AFileOnWhichHdf5NeverFinishesIsRefusedAtTheTimeLimit) {
+  const std::string file = std::string(SILO_SOURCE_DIR) + "/tests/data/damaged/hdf5_hangs_in_H5HG_read.h5";
+  const auto start = std::chrono::steady_clock::now();
+  const auto stuck = silo::store::crash_reading(file, silo::store::read_for_analysis, 1.0);
+  const double took_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_TRUE(stuck.has_value()) << "HDF5 should not finish reading this file";
+  EXPECT_NE(stuck->find("HDF5 did not finish reading it within 1 s"), std::string::npos) << *stuck;
+  EXPECT_LT(took_s, 10.0) << "the child should be killed at its limit";
+  EXPECT_GT(silo::store::read_time_limit_s(240'000'000), 50.0) << "a 240 MB file gets more than 50 s";
+  const auto r = run_silo_raw("SILO_READ_TIME_LIMIT_S=1 " + std::string(SILO_BINARY) + " analyze " + file);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("did not finish reading it within 1 s"), std::string::npos) << r.output;
 }
