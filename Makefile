@@ -39,11 +39,13 @@ test-tsan: deps
 
 # The sim, analysis and app suites under AddressSanitizer + UndefinedBehaviorSanitizer (issue 15;
 # docs/hardening.md): any report fails the test that made it.
-ASAN_SUITES = sim_tests silo_analysis_tests test_app_pipeline test_app_store test_app_cli silo
+# Then the GUI tests under a virtual X server (scripts/run-asan-gui.sh).
+ASAN_SUITES = sim_tests silo_analysis_tests test_app_pipeline test_app_store test_app_cli silo test_app_gui test_app_gui_render
 test-asan: deps
 	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSILO_ASAN=ON
 	cmake --build build-asan --target $(ASAN_SUITES) -j $(JOBS)
 	./scripts/run-asan-suites.sh build-asan
+	./scripts/run-asan-gui.sh build-asan
 
 # The libFuzzer targets (clang-14), each for FUZZ_SECONDS on its seed corpus (docs/hardening.md).
 FUZZ_SECONDS ?= 120

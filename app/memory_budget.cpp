@@ -96,6 +96,15 @@ MemoryEstimate estimate_run_memory(const Scene& s, bool draws_frames) {
   const double columns = s.sim.drain_time_s / (sample_every_steps(s) * s.sim.dt_s) + 1;
   e.items.push_back({"the flow-wave beam history",
                      std::min(n_bins * columns, static_cast<double>(beam.max_values)) * (sizeof(float) + 1)});
+  if (s.output.vtk) {
+    // spacetime.vti is written at the end from the whole record kept in memory (app/vtk_output.h): vy,
+    // φ and the anomaly, a double each per bin and column, in vectors that grow by doubling (up to 2×).
+    // It is the one part that grows with the drain's length (found by bench/soak.sh: 419 s of drain of
+    // the default scene took RSS from 227 to 408 MB).
+    e.items.push_back({"the spacetime.vti record (output.vtk; " + std::to_string(static_cast<long long>(columns)) +
+                           " columns × " + std::to_string(static_cast<long long>(n_bins)) + " bins × vy, phi, anomaly)",
+                       2.0 * 3.0 * sizeof(double) * n_bins * columns});
+  }
   if (draws_frames) {
     // Raw vy and its anomaly (app/render_output.h), 4096 columns each (SpacetimeHistory).
     e.items.push_back({"the live spacetime panel (2 × 4096 columns × " + std::to_string(static_cast<long long>(n_bins)) +

@@ -11,7 +11,9 @@
 //   - the live spacetime panel's history when frames are drawn (SpacetimeHistory, 4096 columns × n);
 //   - the particles: kPerParticleBytes each (arrays, neighbour list, contact histories);
 //   - the neighbour list's 2D cell grid: (W / cell) × (H / cell) cells of 8 bytes (cell = d + skin);
-//   - the frames: the image buffers (width × height px) and the frame queue's snapshots.
+//   - the frames: the image buffers (width × height px) and the frame queue's snapshots;
+//   - with output.vtk, the whole spacetime record that spacetime.vti is written from at the end: the one
+//     part that grows with the drain's length.
 #pragma once
 #include <cstdint>
 #include <optional>

@@ -186,3 +186,19 @@ TEST(Limits, AFileOnWhichHdf5NeverFinishesIsRefusedAtTheTimeLimit) {
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("did not finish reading it within 1 s"), std::string::npos) << r.output;
 }
+
+// spacetime.vti is written from the whole record kept in memory, so with output.vtk a long drain grows
+// the run (bench/soak.sh: 419 s of the default scene's drain took RSS from 227 to 408 MB); the estimate
+// counts it, 2 × 3 doubles per bin and column, and it is gone with output.vtk = false.
+TEST(MemoryBudget, ALongDrainCountsTheSpacetimeImageRecord) {
+  const Scene s = load_scene(tiny(), {"protocol.drain_time_s=100000"});
+  const double n_bins = std::round(s.sim.height_m / s.output.bin_height_m);
+  const double columns = s.sim.drain_time_s / (silo::app::sample_every_steps(s) * s.sim.dt_s) + 1;
+  const MemoryEstimate e = estimate_run_memory(s, false);
+  EXPECT_NEAR(item_named(e, "the spacetime.vti record").bytes / (48.0 * n_bins * columns), 1.0, 0.01);
+  const auto refusal = memory_refusal(e, 1e9);
+  ASSERT_TRUE(refusal.has_value()) << "a 1e5 s record of the tiny scene does not fit in 1 GB";
+  EXPECT_NE(refusal->find("the spacetime.vti record"), std::string::npos) << *refusal;
+  const MemoryEstimate without = estimate_run_memory(load_scene(tiny(), {"protocol.drain_time_s=100000", "output.vtk=false"}), false);
+  for (const auto& item : without.items) EXPECT_EQ(item.what.find("spacetime.vti"), std::string::npos) << item.what;
+}
