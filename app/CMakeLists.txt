@@ -65,6 +65,7 @@ add_library(silo_app STATIC
   summary.cpp
   vtk_files.cpp
   vtk_output.cpp
+  thinned_record.cpp
 )
 target_include_directories(silo_app PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(silo_app PUBLIC silo_sim silo_analysis silo_render silo_pipeline silo_store silo_gui

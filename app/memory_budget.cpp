@@ -11,6 +11,7 @@
 #include "analysis/wave_beam.h"
 #include "analysis/wave_tracker.h"
 #include "app/sampling.h"
+#include "app/thinned_record.h"
 #include "app/scene_file.h"
 
 namespace silo::app {
@@ -97,13 +98,14 @@ MemoryEstimate estimate_run_memory(const Scene& s, bool draws_frames) {
   e.items.push_back({"the flow-wave beam history",
                      std::min(n_bins * columns, static_cast<double>(beam.max_values)) * (sizeof(float) + 1)});
   if (s.output.vtk) {
-    // spacetime.vti is written at the end from the whole record kept in memory (app/vtk_output.h): vy,
-    // φ and the anomaly, a double each per bin and column, in vectors that grow by doubling (up to 2×).
-    // It is the one part that grows with the drain's length (found by bench/soak.sh: 419 s of drain of
-    // the default scene took RSS from 227 to 408 MB).
-    e.items.push_back({"the spacetime.vti record (output.vtk; " + std::to_string(static_cast<long long>(columns)) +
+    // spacetime.vti is written at the end from a record of vy, φ and the anomaly kept in memory
+    // (app/vtk_output.h), thinned to at most 4096 columns (app/thinned_record.h), in vectors that grow
+    // by doubling (up to 2×). Before the thinning it grew with the drain's length (bench/soak.sh: 419 s
+    // of drain of the default scene took RSS from 227 to 408 MB).
+    const double kept = std::min(columns, 4096.0);
+    e.items.push_back({"the spacetime.vti record (output.vtk; " + std::to_string(static_cast<long long>(kept)) +
                            " columns × " + std::to_string(static_cast<long long>(n_bins)) + " bins × vy, phi, anomaly)",
-                       2.0 * 3.0 * sizeof(double) * n_bins * columns});
+                       2.0 * kept * ThinnedRecord::bytes_per_column(static_cast<std::size_t>(n_bins), 3)});
   }
   if (draws_frames) {
     // Raw vy and its anomaly (app/render_output.h), 4096 columns each (SpacetimeHistory).

@@ -12,8 +12,8 @@
 //   - the particles: kPerParticleBytes each (arrays, neighbour list, contact histories);
 //   - the neighbour list's 2D cell grid: (W / cell) × (H / cell) cells of 8 bytes (cell = d + skin);
 //   - the frames: the image buffers (width × height px) and the frame queue's snapshots;
-//   - with output.vtk, the whole spacetime record that spacetime.vti is written from at the end: the one
-//     part that grows with the drain's length.
+//   - with output.vtk, the spacetime record that spacetime.vti is written from at the end (at most 4096
+//     columns, thinned past that).
 #pragma once
 #include <cstdint>
 #include <optional>

@@ -7,13 +7,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <limits>
+#include <stdexcept>
 
 #include "app/render_output.h"
 
 namespace silo::app {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::string frame_file(int index) {
   char name[32];
@@ -29,23 +28,27 @@ VtkOutput::VtkOutput(OutputDir& out, std::vector<double> heights_m, int first_fr
       vti_partial_(out.temp_path("spacetime.vti")),
       next_index_(first_frame_index),
       entries_(std::move(earlier)),
-      baseline_(heights_m.size(), kAnomalyHalfWindowSamples) {
-  field_.height_m = std::move(heights_m);
+      heights_m_(std::move(heights_m)),
+      record_(heights_m_.size(), 3),
+      baseline_(heights_m_.size(), kAnomalyHalfWindowSamples) {
   std::error_code ec;
   std::filesystem::create_directories(std::filesystem::path(dir_) / "vtk", ec);
   if (ec) throw std::runtime_error(dir_ + "/vtk: cannot create the folder (" + ec.message() + ")");
 }
 
 void VtkOutput::add_columns(const Frame& f) {
-  const std::size_t nh = field_.n_heights();
+  const std::size_t nh = heights_m_.size();
   std::vector<double> delayed, base, residual;
   for (const analysis::Column& c : f.columns) {
-    field_.append(c);  // phi is kept while every column has it (a shorter phi is left out of the image)
-    anomaly_.insert(anomaly_.end(), nh, kNaN);
-    if (baseline_.push(c.vy_m_per_s, delayed, base, residual)) {
-      std::copy(residual.begin(), residual.end(), anomaly_.begin() + static_cast<std::ptrdiff_t>(next_anomaly_row_ * nh));
-      ++next_anomaly_row_;
-    }
+    if (c.vy_m_per_s.size() != nh) throw std::invalid_argument("VtkOutput: a spacetime column of the wrong size");
+    record_.add_time(samples_, c.time_s);
+    record_.add_row(samples_, 0, c.vy_m_per_s);
+    if (c.phi.size() == nh)
+      record_.add_row(samples_, 1, c.phi);
+    else
+      every_sample_has_phi_ = false;
+    ++samples_;
+    if (baseline_.push(c.vy_m_per_s, delayed, base, residual)) record_.add_row(next_anomaly_row_++, 2, residual);
   }
 }
 
@@ -63,7 +66,13 @@ void VtkOutput::consume(const Frame& f, const WaveTrackers&) {
 
 void VtkOutput::finish(const analysis::RunWaves&) {
   write_text_atomically(pvd_partial_, pvd_text(entries_));
-  if (field_.n_times() > 0) write_spacetime_vti(vti_partial_, field_, anomaly_);
+  if (record_.columns() == 0) return;
+  analysis::SpacetimeField field;
+  field.height_m = heights_m_;
+  field.time_s = record_.times_s();
+  field.vy_m_per_s = record_.field(0);
+  if (every_sample_has_phi_) field.phi = record_.field(1);
+  write_spacetime_vti(vti_partial_, field, record_.field(2));
 }
 
 double VtkOutput::frame_write_median_s() const {

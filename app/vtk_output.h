@@ -1,6 +1,7 @@
 // The VTK files as a sink of a run (docs/outputs.md): each drawn frame becomes vtk/frame_NNNNNN.vtp
 // (NNNNNN = the frame's index in run.h5's /frames) and an entry of frames.pvd, the ParaView time
-// series; the end of the run writes spacetime.vti. It runs where every sink runs, on the consumer
+// series; the end of the run writes spacetime.vti (every sample up to 4096 of them; a longer record is
+// thinned uniformly by averaging pairs of columns, so the memory plateaus: the full field is run.h5's). It runs where every sink runs, on the consumer
 // thread (app/run/consumer_thread.h), never on the simulation thread.
 //
 // Each .vtp is written under a temporary name and renamed at once (a frame file is whole or absent);
@@ -13,6 +14,7 @@
 #include "analysis/baseline.h"
 #include "app/output_dir.h"
 #include "app/run_consumer.h"
+#include "app/thinned_record.h"
 #include "app/vtk_files.h"
 
 namespace silo::app {
@@ -34,8 +36,12 @@ class VtkOutput : public FrameSink {
   std::string dir_, pvd_partial_, vti_partial_;
   int next_index_;
   std::vector<PvdEntry> entries_;
-  analysis::SpacetimeField field_;
-  std::vector<double> anomaly_;  // [time × height] like field_.vy_m_per_s; NaN until the baseline's delay has passed
+  std::vector<double> heights_m_;
+  // vy, φ and the anomaly (NaN until the baseline's delay has passed) of every sample, thinned to 4096
+  // columns past that (app/thinned_record.h): the record spacetime.vti is written from.
+  ThinnedRecord record_;
+  std::size_t samples_ = 0;
+  bool every_sample_has_phi_ = true;  // φ is in the image only if every sample had it
   analysis::CentredBaseline baseline_;
   std::size_t next_anomaly_row_ = 0;
   std::int64_t frames_written_ = 0;

@@ -124,6 +124,10 @@ if(TARGET silo_app)
   add_executable(test_app_sweep_fits sweep_fits_test.cpp)
   target_link_libraries(test_app_sweep_fits PRIVATE silo_app GTest::gtest_main)
   gtest_discover_tests(test_app_sweep_fits PROPERTIES LABELS app ENVIRONMENT "DISPLAY=" DISCOVERY_TIMEOUT 30)
+  # The bounded record spacetime.vti is written from (app/thinned_record.h).
+  add_executable(test_app_thinned_record thinned_record_test.cpp)
+  target_link_libraries(test_app_thinned_record PRIVATE silo_app GTest::gtest_main)
+  gtest_discover_tests(test_app_thinned_record PROPERTIES LABELS app DISCOVERY_TIMEOUT 30)
   # The settle's ETA from the KE's decay (app/settle_eta.h) on synthetic KE records.
   add_executable(test_app_settle_eta settle_eta_test.cpp)
   target_link_libraries(test_app_settle_eta PRIVATE silo_app GTest::gtest_main)

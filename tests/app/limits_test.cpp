@@ -17,6 +17,7 @@
 #include "app/packing_cache.h"
 #include "app/sampling.h"
 #include "app/store/store_probe.h"
+#include "app/thinned_record.h"
 #include "app/scene_file.h"
 #include "cli_support.h"
 
@@ -187,18 +188,17 @@ TEST(Limits, AFileOnWhichHdf5NeverFinishesIsRefusedAtTheTimeLimit) {
   EXPECT_NE(r.output.find("did not finish reading it within 1 s"), std::string::npos) << r.output;
 }
 
-// spacetime.vti is written from the whole record kept in memory, so with output.vtk a long drain grows
-// the run (bench/soak.sh: 419 s of the default scene's drain took RSS from 227 to 408 MB); the estimate
-// counts it, 2 × 3 doubles per bin and column, and it is gone with output.vtk = false.
-TEST(MemoryBudget, ALongDrainCountsTheSpacetimeImageRecord) {
+// spacetime.vti is written from a record kept in memory; before it was thinned, a long drain grew the
+// run (bench/soak.sh: 419 s of the default scene's drain took RSS from 227 to 408 MB). The estimate
+// counts the record, capped at 4096 columns however long the drain, and it is gone with output.vtk = false.
+TEST(MemoryBudget, TheSpacetimeImageRecordIsCountedAndCapped) {
   const Scene s = load_scene(tiny(), {"protocol.drain_time_s=100000"});
   const double n_bins = std::round(s.sim.height_m / s.output.bin_height_m);
-  const double columns = s.sim.drain_time_s / (silo::app::sample_every_steps(s) * s.sim.dt_s) + 1;
   const MemoryEstimate e = estimate_run_memory(s, false);
-  EXPECT_NEAR(item_named(e, "the spacetime.vti record").bytes / (48.0 * n_bins * columns), 1.0, 0.01);
-  const auto refusal = memory_refusal(e, 1e9);
-  ASSERT_TRUE(refusal.has_value()) << "a 1e5 s record of the tiny scene does not fit in 1 GB";
-  EXPECT_NE(refusal->find("the spacetime.vti record"), std::string::npos) << *refusal;
+  const double record = item_named(e, "the spacetime.vti record").bytes;
+  EXPECT_NEAR(record / (2 * 4096 * silo::app::ThinnedRecord::bytes_per_column(static_cast<std::size_t>(n_bins), 3)), 1.0, 1e-9);
+  const MemoryEstimate longer = estimate_run_memory(load_scene(tiny(), {"protocol.drain_time_s=1000000"}), false);
+  EXPECT_EQ(item_named(longer, "the spacetime.vti record").bytes, record) << "capped: ten times the drain, the same record";
   const MemoryEstimate without = estimate_run_memory(load_scene(tiny(), {"protocol.drain_time_s=100000", "output.vtk=false"}), false);
   for (const auto& item : without.items) EXPECT_EQ(item.what.find("spacetime.vti"), std::string::npos) << item.what;
 }
