@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <optional>
 #include <random>
 
@@ -232,6 +233,74 @@ TEST(StoreCrash, DISABLED_KillAtRandomTimesStress) {
   std::printf("%d trials: %d unreadable, %d recovered with a warning, %d with fewer columns than flushed (%d lost)\n",
               trials, unreadable, recovered, short_read, lost_rows);
   EXPECT_EQ(unreadable, 0);
+}
+
+// Not a unit test (random kill times; run with --gtest_also_run_disabled_tests): as a run does, the child
+// appends spacetime columns, writes frames and replaces the checkpoint, flushing each time; the parent
+// kills it anywhere and then resumes the store and appends to it, as `silo run --resume` does.
+// Counts the stores that cannot be resumed or read after the resume. It FAILS today (18 Dec 2026): 1 of
+// 120 kills leaves a store whose resume fails ("cannot truncate /spacetime/vy (HDF5: addr overflow, addr
+// = 378007, size = 2240, eoa = 319638)": the chunk index on disk points past the end of allocated space
+// the superblock records), also with H5F_FSPACE_STRATEGY_NONE. The 1e6-step soak met the same class of
+// fault ("inflate() failed"). docs/hardening.md, "Soak".
+TEST(StoreCrash, DISABLED_KillThenResumeStress) {
+  ScratchDir dir;
+  std::mt19937 rng(11);
+  int failed_resume = 0, failed_read = 0, trials = 120;
+  for (int trial = 0; trial < trials; ++trial) {
+    const auto path = dir.file("stress.h5");
+    std::filesystem::remove(path);
+    int fds[2];
+    ASSERT_EQ(::pipe(fds), 0);
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      ::close(fds[0]);
+      try {
+        StoreWriter w(path, {});
+        for (std::size_t b = 0;; ++b) {
+          const Batch d = batch(b % 8);
+          w.append_spacetime_columns(d.time_s, b == 0 ? kBinHeights : std::vector<double>{}, d.vy, d.phi);
+          if (b % 2 == 0) (void)w.write_frame(test::make_snapshot(500, b));
+          if (b % 3 == 0) w.write_checkpoint(test::make_checkpoint(500 + b % 7, 900, 4, b));
+          w.flush();
+          char c = 'F';
+          if (::write(fds[1], &c, 1) != 1) ::_exit(3);
+        }
+      } catch (...) {
+        ::_exit(2);
+      }
+    }
+    ::close(fds[1]);
+    const int wait_for = std::uniform_int_distribution<int>(2, 40)(rng);
+    int seen = 0;
+    char c;
+    while (seen < wait_for && ::read(fds[0], &c, 1) == 1) ++seen;
+    ::usleep(std::uniform_int_distribution<int>(0, 3000)(rng));
+    ::kill(pid, SIGKILL);
+    ::close(fds[0]);
+    ::waitpid(pid, nullptr, 0);
+    try {
+      StoreWriter w = StoreWriter::resume(path, {});
+      for (std::size_t b = 0; b < 3; ++b) {
+        const Batch d = batch(b);
+        w.append_spacetime_columns(d.time_s, {}, d.vy, d.phi);
+        w.flush();
+      }
+      w.close();
+    } catch (const StoreError& e) {
+      ++failed_resume;
+      std::printf("trial %d (killed after %d flushes): resume: %s\n", trial, seen, e.what());
+      continue;
+    }
+    try {
+      (void)StoreReader(path).read_spacetime();
+    } catch (const StoreError& e) {
+      ++failed_read;
+      std::printf("trial %d: read after resume: %s\n", trial, e.what());
+    }
+  }
+  std::printf("%d trials: %d could not be resumed, %d unreadable after the resume\n", trials, failed_resume, failed_read);
+  EXPECT_EQ(failed_resume + failed_read, 0);
 }
 
 }  // namespace
