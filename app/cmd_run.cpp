@@ -34,6 +34,7 @@
 #include "app/sinks.h"
 #include "app/store_output.h"
 #include "app/store/analysis_bridge.h"
+#include "app/store/store_cut_back.h"
 #include "app/store/store_probe.h"
 #include "app/store/store_reader.h"
 #include "app/summary.h"
@@ -174,6 +175,10 @@ ResumeState read_resume(const RunOptions& o) {
                                "the output.* and render.* keys can be set; start a new run for other values");
   }
   store::refuse_if_reading_crashes(o.resume);  // damaged metadata can crash HDF5 (app/store/store_probe.h)
+  // The file is rewritten to hold exactly its checkpoint's state, whatever a kill left after it
+  // (app/store/store_cut_back.h); the store sink then appends to it in place.
+  const store::CutBackReport cut = store::cut_back_to_checkpoint(o.resume);
+  for (const std::string& note : cut.notes) std::fprintf(stderr, "silo run --resume: %s\n", note.c_str());
   store::StoreReader reader(o.resume);
   if (!reader.has_checkpoint()) throw std::runtime_error(o.resume + ": no /checkpoint to resume from");
   r.scene = scene_from_store(reader, o.resume);

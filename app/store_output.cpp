@@ -74,7 +74,7 @@ StoreOutput::StoreOutput(const Scene& scene, OutputDir& out, std::vector<double>
 
 StoreOutput::StoreOutput(const Scene& scene, const std::string& path, std::vector<double> heights_m)
     : scene_(scene), heights_(std::move(heights_m)), last_flush_(std::chrono::steady_clock::now()) {
-  writer_ = std::make_unique<store::StoreWriter>(store::StoreWriter::resume(path));
+  writer_ = std::make_unique<store::StoreWriter>(store::StoreWriter::reopen(path));
 }
 
 void StoreOutput::consume(const Frame& f, const WaveTrackers& trackers) {

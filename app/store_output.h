@@ -29,7 +29,7 @@ class StoreOutput : public FrameSink {
  public:
   // A new run.h5 (written as run.h5.partial until the run ends).
   StoreOutput(const Scene& scene, OutputDir& out, std::vector<double> heights_m);
-  // Continue `path` from its checkpoint (--resume).
+  // Continue `path` from its checkpoint (--resume), once store::cut_back_to_checkpoint(path) has run.
   StoreOutput(const Scene& scene, const std::string& path, std::vector<double> heights_m);
   void consume(const Frame& f, const WaveTrackers& trackers) override;
   void finish(const analysis::RunWaves& report) override;

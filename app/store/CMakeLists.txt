@@ -7,6 +7,7 @@ find_package(HDF5 REQUIRED COMPONENTS C HL)
 add_library(silo_store STATIC
   dataset_notes.cpp
   h5_util.cpp
+  store_cut_back.cpp
   store_probe.cpp
   store_reader.cpp
   store_writer.cpp

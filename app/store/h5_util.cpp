@@ -288,12 +288,16 @@ std::vector<hsize_t> shape(hid_t dataset) {
   return dims;
 }
 
-template <class T>
-std::vector<T> read_all(hid_t dataset, const std::string& file, const std::string& path) {
+void require_numbers(hid_t dataset, const std::string& file, const std::string& path) {
   Handle type = check(H5Dget_type(dataset), "H5Dget_type");
   const H5T_class_t type_class = H5Tget_class(type.get());
   if (type_class != H5T_INTEGER && type_class != H5T_FLOAT)
     throw StoreError("'" + file + "': dataset '" + path + "' does not hold numbers (expected integers or floats)");
+}
+
+template <class T>
+std::vector<T> read_all(hid_t dataset, const std::string& file, const std::string& path) {
+  require_numbers(dataset, file, path);
   std::size_t count = 1;
   for (hsize_t d : shape(dataset)) count *= static_cast<std::size_t>(d);
   std::vector<T> out(count);
@@ -318,12 +322,13 @@ hsize_t read_rows_prefix(hid_t dataset, hsize_t rows, hsize_t cols, double* out)
     if (H5Pget_chunk(dcpl.get(), 2, chunk) == 2) block = std::max<hsize_t>(1, chunk[0]);
   }
   Handle file_space = check(H5Dget_space(dataset), "H5Dget_space");
+  const int rank = H5Sget_simple_extent_ndims(file_space.get()) == 1 ? 1 : 2;
   hsize_t done = 0;
   while (done < rows) {
     const hsize_t n = std::min(block, rows - done);
     const hsize_t start[2] = {done, 0}, count[2] = {n, cols};
     check(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr), "H5Sselect");
-    Handle mem_space = check(H5Screate_simple(2, count, nullptr), "H5Screate_simple");
+    Handle mem_space = check(H5Screate_simple(rank, count, nullptr), "H5Screate_simple");
     if (H5Dread(dataset, H5T_NATIVE_DOUBLE, mem_space.get(), file_space.get(), H5P_DEFAULT, out + done * cols) < 0) {
       last_error();
       break;
@@ -332,6 +337,69 @@ hsize_t read_rows_prefix(hid_t dataset, hsize_t rows, hsize_t cols, double* out)
   }
   return done;
 }
+
+namespace {
+
+bool has_filter(hid_t dataset, H5Z_filter_t filter) {
+  Handle dcpl = check(H5Dget_create_plist(dataset), "H5Dget_create_plist");
+  const int n = H5Pget_nfilters(dcpl.get());
+  for (int k = 0; k < n; ++k) {
+    unsigned flags = 0, config = 0;
+    std::size_t n_values = 0;
+    if (H5Pget_filter2(dcpl.get(), static_cast<unsigned>(k), &flags, &n_values, nullptr, 0, nullptr, &config) == filter)
+      return true;
+  }
+  return false;
+}
+
+// Rows [first, first + n) of a 1D or 2D dataset into out (as `mem_type`); false on a read error.
+bool read_rows(hid_t dataset, hid_t mem_type, hsize_t first, hsize_t n, hsize_t columns, int rank, hid_t dxpl, void* out) {
+  if (n == 0) return true;
+  Handle file_space = check(H5Dget_space(dataset), "H5Dget_space");
+  const hsize_t start[2] = {first, 0}, count[2] = {n, columns};
+  check(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr), "H5Sselect");
+  Handle mem_space = check(H5Screate_simple(rank, count, nullptr), "H5Screate_simple");
+  if (H5Dread(dataset, mem_type, mem_space.get(), file_space.get(), dxpl, out) >= 0) return true;
+  last_error();
+  return false;
+}
+
+}  // namespace
+
+template <class T>
+std::vector<T> read_counted_rows(hid_t dataset, const std::string& path, hsize_t n, std::vector<std::string>& notes) {
+  const std::vector<hsize_t> dims = shape(dataset);
+  const int rank = static_cast<int>(dims.size());
+  if (rank < 1 || rank > 2) throw StoreError(path + " is not a 1D or 2D dataset");
+  const hsize_t columns = rank == 2 ? dims[1] : 1;
+  if (dims[0] < n)
+    throw StoreError(path + " has " + std::to_string(dims[0]) + " rows, but the checkpoint counts " + std::to_string(n));
+  std::vector<T> out(n * columns);
+  if (n == 0) return out;
+  Handle dcpl = check(H5Dget_create_plist(dataset), "H5Dget_create_plist");
+  hsize_t chunk[2] = {n, columns};
+  if (H5Pget_layout(dcpl.get()) == H5D_CHUNKED) H5Pget_chunk(dcpl.get(), rank, chunk);
+  const hsize_t tail = (n - 1) / std::max<hsize_t>(1, chunk[0]) * chunk[0];
+  const hid_t mem = native_type<T>();
+  if (!read_rows(dataset, mem, 0, tail, columns, rank, H5P_DEFAULT, out.data()))
+    throw StoreError(path + " is damaged in its first " + std::to_string(tail) + " rows");
+  T* tail_out = out.data() + tail * columns;
+  if (read_rows(dataset, mem, tail, n - tail, columns, rank, H5P_DEFAULT, tail_out)) return out;
+  const std::string rows = "rows " + std::to_string(tail) + "-" + std::to_string(n - 1);
+  if (has_filter(dataset, H5Z_FILTER_DEFLATE))
+    throw StoreError(path + ": the chunk that holds " + rows + " is damaged and compressed, so those rows are lost");
+  Handle dxpl = check(H5Pcreate(H5P_DATASET_XFER), "H5Pcreate");
+  check(H5Pset_edc_check(dxpl.get(), H5Z_DISABLE_EDC), "H5Pset_edc_check");
+  if (!read_rows(dataset, mem, tail, n - tail, columns, rank, dxpl.get(), tail_out))
+    throw StoreError(path + ": " + rows + " cannot be read");
+  notes.push_back(path + ": the chunk holding " + rows +
+                  " failed its checksum (its rewrite was cut by the kill); those rows were read without it");
+  return out;
+}
+
+template std::vector<double> read_counted_rows<double>(hid_t, const std::string&, hsize_t, std::vector<std::string>&);
+template std::vector<std::int32_t> read_counted_rows<std::int32_t>(hid_t, const std::string&, hsize_t,
+                                                                   std::vector<std::string>&);
 
 Handle open_dataset(hid_t file, const std::string& file_name, const std::string& path, int rank,
                     const std::string& expected) {

@@ -103,13 +103,25 @@ void attach_dimension_scale(hid_t dataset, hid_t scale, unsigned dim);
 /// Shape of a dataset (one entry per dimension).
 std::vector<hsize_t> shape(hid_t dataset);
 
+/// Throw StoreError naming file and path unless the dataset holds integers or floats.
+void require_numbers(hid_t dataset, const std::string& file, const std::string& path);
+
 /// Read a whole dataset converted to T, checking it is numeric. `file` and `path` name it in errors.
 template <class T>
 std::vector<T> read_all(hid_t dataset, const std::string& file, const std::string& path);
 
-/// Read a [rows x cols] dataset into `out` (rows*cols doubles) one chunk of rows at a time, stopping at the
-/// first block HDF5 cannot read (e.g. a chunk damaged by a writer killed mid-flush). Returns the rows read.
+/// Read the first `rows` rows of a [rows x cols] (or, with cols = 1, a 1D) dataset into `out` (rows*cols
+/// doubles) one chunk of rows at a time, stopping at the first block HDF5 cannot read (e.g. a chunk
+/// damaged by a writer killed mid-flush). Returns the rows read.
 hsize_t read_rows_prefix(hid_t dataset, hsize_t rows, hsize_t cols, double* out);
+
+/// The first `n` rows of an extendible (1D or 2D) dataset that a checkpoint counts, for a file a kill may
+/// have left inside a flush (app/store/store_cut_back.h). Every chunk but the one holding row n - 1 must
+/// pass its checksum. That chunk, which the killed flush was rewriting, is read again without the check
+/// if it fails it and is not compressed: an uncompressed chunk is rewritten in place with the same bytes
+/// for the rows before the flush. Adds a note when it did; throws StoreError if the rows cannot be read.
+template <class T>
+std::vector<T> read_counted_rows(hid_t dataset, const std::string& path, hsize_t n, std::vector<std::string>& notes);
 
 /// Open `path` in `file` as a dataset of the given rank, or throw StoreError naming file, path, expectation.
 Handle open_dataset(hid_t file, const std::string& file_name, const std::string& path, int rank,

@@ -18,6 +18,11 @@ inline constexpr const char* kWaves = "/waves";                    ///< attribut
 inline constexpr const char* kWavesStatic = "/waves_static";      ///< the same for the opening front and static traces
 inline constexpr const char* kWaveFronts = "/waves/fronts";        ///< group of parallel 1D datasets
 inline constexpr const char* kCheckpoint = "/checkpoint";          ///< replaced on every checkpoint
+/// The checkpoint before /checkpoint, kept in an unfinished file until the next one is complete (a kill
+/// while /checkpoint is replaced leaves one of the two whole; app/store/store_cut_back.h). Deleted by close().
+inline constexpr const char* kCheckpointPrevious = "/checkpoint_previous";
+/// A checkpoint being written (renamed to /checkpoint when complete).
+inline constexpr const char* kCheckpointNew = "/checkpoint_new";
 inline constexpr int kFrameNameDigits = 6;                         ///< /frames/000042
 
 /// Root attribute naming the layout version, so readers can tell our files from foreign ones.

@@ -27,6 +27,15 @@ std::optional<std::int64_t> parse_index(const std::string& name) {
   return v;
 }
 
+// True if a dataset's first dimension is unlimited (appended to by a writer).
+bool extendible(hid_t dataset) {
+  Handle space = check(H5Dget_space(dataset), "H5Dget_space");
+  hsize_t dims[2] = {0, 0}, max_dims[2] = {0, 0};
+  if (H5Sget_simple_extent_ndims(space.get()) < 1 || H5Sget_simple_extent_ndims(space.get()) > 2) return false;
+  H5Sget_simple_extent_dims(space.get(), dims, max_dims);
+  return max_dims[0] == H5S_UNLIMITED;
+}
+
 herr_t collect_link(hid_t, const char* name, const H5L_info_t*, void* out) {
   static_cast<std::vector<std::string>*>(out)->push_back(name);
   return 0;
@@ -72,6 +81,20 @@ struct StoreReader::Impl {
   Handle file;
 
   std::string where() const { return "'" + name + "'"; }
+
+  // The spacetime columns the newest checkpoint whose counts can be read records (nullopt if none).
+  std::optional<std::int64_t> counted_columns() const {
+    for (const char* group : {layout::kCheckpoint, layout::kCheckpointPrevious}) {
+      if (!h5::exists(file.get(), group)) continue;
+      const hid_t g = H5Gopen2(file.get(), group, H5P_DEFAULT);
+      if (g < 0) continue;
+      Handle owned(g);
+      const std::optional<AttributeValue> v = h5::read_attribute(g, "spacetime_columns");
+      if (v && std::holds_alternative<std::int64_t>(*v)) return std::get<std::int64_t>(*v);
+    }
+    h5::last_error();
+    return std::nullopt;
+  }
 
   Handle open_group(const std::string& group_path, const std::string& expected) const {
     if (!h5::exists(file.get(), group_path))
@@ -181,13 +204,20 @@ SpacetimeData StoreReader::read_spacetime() const {
   const std::string vy_shape = std::string(layout::kSpacetimeVy) + " " + shape_text(n_time, n_height);
 
   SpacetimeData out;
+  // A writer killed inside a flush can leave time, vy and phi extended to different lengths (HDF5
+  // writes their extents in no fixed order); the rows all three hold are kept, with a warning.
+  hsize_t n_rows = n_time;
+  std::string uneven;
+  Handle t = h5::open_dataset(f, m.name, layout::kSpacetimeTime, 1, "a 1D array of sample times, s");
   {
-    Handle t = h5::open_dataset(f, m.name, layout::kSpacetimeTime, 1, "a 1D array of sample times, s");
     const hsize_t n = h5::shape(t.get())[0];
-    if (n != n_time)
-      throw StoreError(m.where() + ": dataset '" + layout::kSpacetimeTime + "' has " + std::to_string(n) +
-                       " values, expected " + std::to_string(n_time) + " (one per row of " + vy_shape + ")");
-    out.time_s = h5::read_all<double>(t.get(), m.name, layout::kSpacetimeTime);
+    if (n != n_time) {
+      if (!extendible(t.get()) || !extendible(vy.get()))  // not appended by a writer: no cut flush
+        throw StoreError(m.where() + ": dataset '" + layout::kSpacetimeTime + "' has " + std::to_string(n) +
+                         " values, expected " + std::to_string(n_time) + " (one per row of " + vy_shape + ")");
+      uneven = std::string(layout::kSpacetimeTime) + " has " + std::to_string(n) + " rows, " + vy_shape;
+      n_rows = std::min(n_rows, n);
+    }
   }
   {
     Handle h = h5::open_dataset(f, m.name, layout::kSpacetimeHeight, 1, "a 1D array of bin heights, m");
@@ -197,38 +227,69 @@ SpacetimeData StoreReader::read_spacetime() const {
                        " values, expected " + std::to_string(n_height) + " (one per column of " + vy_shape + ")");
     out.height_m = h5::read_all<double>(h.get(), m.name, layout::kSpacetimeHeight);
   }
-  // A writer killed inside a flush can leave the newest (tail) chunk of vy/phi unreadable; everything
-  // before it is intact. Read chunk by chunk and keep the readable prefix, with a warning.
-  std::vector<std::pair<const char*, std::vector<double>*>> fields = {{layout::kSpacetimeVy, &out.vy_m_per_s}};
+  struct Field {
+    const char* path;
+    hid_t dataset;
+    hsize_t columns;
+    std::vector<double>* values;
+  };
+  std::vector<Field> fields = {{layout::kSpacetimeTime, t.get(), 1, &out.time_s},
+                               {layout::kSpacetimeVy, vy.get(), n_height, &out.vy_m_per_s}};
   Handle phi;
   if (h5::exists(f, layout::kSpacetimePhi)) {
     phi = h5::open_dataset(f, m.name, layout::kSpacetimePhi, 2, "a [time x height] array like " + vy_shape);
     const std::vector<hsize_t> pd = h5::shape(phi.get());
-    if (pd[0] != n_time || pd[1] != n_height)
+    if (pd[1] != n_height || (pd[0] != n_time && (!extendible(phi.get()) || !extendible(vy.get()))))
       throw StoreError(m.where() + ": dataset '" + layout::kSpacetimePhi + "' has shape " + shape_text(pd[0], pd[1]) +
                        ", expected the shape of " + vy_shape);
-    fields.emplace_back(layout::kSpacetimePhi, &out.phi);
-  }
-  hsize_t good_rows = n_time;
-  std::string damaged;
-  for (auto& [field_path, values] : fields) {
-    const hid_t ds = values == &out.phi ? phi.get() : vy.get();
-    try {
-      *values = h5::read_all<double>(ds, m.name, field_path);
-    } catch (const StoreError&) {
-      values->assign(static_cast<std::size_t>(n_time * n_height), 0.0);
-      const hsize_t rows = h5::read_rows_prefix(ds, n_time, n_height, values->data());
-      if (rows < good_rows) good_rows = rows, damaged = field_path;
+    if (pd[0] != n_time) {
+      uneven += std::string(uneven.empty() ? "" : "; ") + layout::kSpacetimePhi + " has " + std::to_string(pd[0]) +
+                " rows, " + vy_shape;
+      n_rows = std::min(n_rows, pd[0]);
     }
+    fields.push_back({layout::kSpacetimePhi, phi.get(), n_height, &out.phi});
   }
-  if (good_rows < n_time) {
-    out.warning = m.where() + ": dataset '" + damaged + "' is unreadable from row " + std::to_string(good_rows) +
-                  " of " + std::to_string(n_time) + " on (a writer killed while flushing?); returning the first " +
-                  std::to_string(good_rows) + " rows";
-    out.time_s.resize(good_rows);
-    out.vy_m_per_s.resize(good_rows * n_height);
-    if (!out.phi.empty()) out.phi.resize(good_rows * n_height);
+  // A writer killed inside a flush can leave the newest (tail) chunk of a dataset failing its checksum;
+  // everything before it is intact. Read chunk by chunk and keep the readable prefix, with a warning.
+  for (const Field& field : fields) h5::require_numbers(field.dataset, m.name, field.path);
+  hsize_t good_rows = n_rows;
+  std::string damaged;
+  for (const Field& field : fields) {
+    field.values->assign(static_cast<std::size_t>(n_rows * field.columns), 0.0);
+    const hsize_t rows = h5::read_rows_prefix(field.dataset, n_rows, field.columns, field.values->data());
+    if (rows < good_rows) good_rows = rows, damaged = field.path;
   }
+  // The rows of that chunk that a checkpoint counts were flushed before the kill (StoreWriter flushes a
+  // checkpoint after what it counts): they are read without the checksum, as --resume does.
+  std::string recovered;
+  if (good_rows < n_rows)
+    if (const std::optional<std::int64_t> counted = m.counted_columns(); counted && *counted > 0) {
+      const hsize_t n = std::min(n_rows, static_cast<hsize_t>(*counted));
+      if (n > good_rows) {
+        try {
+          std::vector<std::string> notes;
+          std::vector<std::vector<double>> values;
+          for (const Field& field : fields) values.push_back(h5::read_counted_rows<double>(field.dataset, field.path, n, notes));
+          for (std::size_t k = 0; k < fields.size(); ++k) std::copy(values[k].begin(), values[k].end(), fields[k].values->begin());
+          recovered = "; the first " + std::to_string(n) + " rows, which the checkpoint counts, are whole (read without "
+                      "the checksum of that chunk)";
+          good_rows = n;
+        } catch (const StoreError&) {
+          // damage before the counted rows: keep the readable prefix
+        }
+      }
+    }
+  if (!uneven.empty())
+    out.warning = m.where() + ": the spacetime datasets have different lengths (" + uneven +
+                  "; a writer killed while extending them?); returning the first " + std::to_string(n_rows) + " rows";
+  if (good_rows < n_rows)
+    out.warning += std::string(out.warning.empty() ? "" : ". ") + m.where() + ": dataset '" + damaged +
+                   "' is unreadable from row " + std::to_string(good_rows) + " of " + std::to_string(n_time) +
+                   " on (a writer killed while flushing?)" + recovered + "; returning the first " +
+                   std::to_string(good_rows) + " rows";
+  out.time_s.resize(good_rows);
+  out.vy_m_per_s.resize(good_rows * n_height);
+  if (!out.phi.empty()) out.phi.resize(good_rows * n_height);
   return out;
 }
 
@@ -313,16 +374,21 @@ bool StoreReader::has_checkpoint() const {
   return h5::exists(impl_->file.get(), layout::kCheckpoint);
 }
 
-std::vector<Attribute> StoreReader::read_checkpoint_attributes() const {
+bool StoreReader::has_group(const std::string& path) const {
   h5::silence_errors();
-  Handle g = impl_->open_group(layout::kCheckpoint, "a checkpoint written by silo");
+  return h5::exists(impl_->file.get(), path);
+}
+
+std::vector<Attribute> StoreReader::read_checkpoint_attributes(const std::string& group) const {
+  h5::silence_errors();
+  Handle g = impl_->open_group(group.c_str(), "a checkpoint written by silo");
   return h5::read_attributes(g.get());
 }
 
-sim::Checkpoint StoreReader::read_checkpoint() const {
+sim::Checkpoint StoreReader::read_checkpoint(const std::string& group) const {
   h5::silence_errors();
   const Impl& m = *impl_;
-  const std::string base = layout::kCheckpoint;
+  const std::string base = group;
   Handle g = m.open_group(base, "a checkpoint written by silo");
   sim::Checkpoint c;
   auto require = [&](const char* attr) {

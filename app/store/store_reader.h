@@ -62,10 +62,13 @@ class StoreReader {
 
   /// True if the file holds a checkpoint.
   bool has_checkpoint() const;
-  /// /checkpoint as a sim::Checkpoint (bitwise as written). Throws StoreError if absent or inconsistent.
-  sim::Checkpoint read_checkpoint() const;
+  /// True if the file holds a link `path` (e.g. layout::kCheckpointPrevious), every parent included.
+  bool has_group(const std::string& path) const;
+  /// /checkpoint (or another checkpoint group, e.g. layout::kCheckpointPrevious) as a sim::Checkpoint
+  /// (bitwise as written). Throws StoreError if absent or inconsistent.
+  sim::Checkpoint read_checkpoint(const std::string& group = layout::kCheckpoint) const;
   /// Attributes of /checkpoint (including spacetime_columns, exits, frames recorded at checkpoint time).
-  std::vector<Attribute> read_checkpoint_attributes() const;
+  std::vector<Attribute> read_checkpoint_attributes(const std::string& group = layout::kCheckpoint) const;
 
   /// /waves (fronts and summary), or nullopt if the file has none. Names are summary.json's: older
   /// files' extras `<name>_<unit>_err` come back as `<name>_err_<unit>`, and their fronts'

@@ -9,6 +9,7 @@
 #include "app/store/dataset_notes.h"
 #include "app/store/h5_util.h"
 #include "app/store/layout.h"
+#include "app/store/store_cut_back.h"
 
 namespace silo::store {
 
@@ -324,10 +325,13 @@ struct StoreWriter::Impl {
   void flush_checkpoint() {
     if (!staged_checkpoint) return;
     const hid_t f = file.get();
-    // Write the new checkpoint beside the old one, then swap the links: the old one's space is freed
-    // only after the new one is complete (and is reused at the earliest in the next flush).
-    const std::string fresh = std::string(layout::kCheckpoint) + "_new";
+    // Write the new checkpoint beside the current one, then rename: current -> previous, new -> current.
+    // The previous one is deleted only at the next checkpoint (or by close()), so a kill anywhere in
+    // here leaves at least one whole checkpoint on disk, and every checkpoint on disk names only
+    // appends that an earlier H5Fflush completed (flush()). store_cut_back.cpp picks the newest whole one.
+    const std::string fresh = layout::kCheckpointNew;
     delete_if_exists(f, fresh);
+    delete_if_exists(f, layout::kCheckpointPrevious);
     Handle g = check(H5Gcreate2(f, fresh.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "cannot create " + fresh);
     const StagedCheckpoint& sc = *staged_checkpoint;
     const sim::Checkpoint& c = sc.state;
@@ -359,7 +363,9 @@ struct StoreWriter::Impl {
     ints("exit_tag", c.exit_tag);
     reals("exit_time_s", c.exit_time_s);
     g.reset();
-    delete_if_exists(f, layout::kCheckpoint);
+    if (h5::exists(f, layout::kCheckpoint))
+      check(H5Lmove(f, layout::kCheckpoint, f, layout::kCheckpointPrevious, H5P_DEFAULT, H5P_DEFAULT),
+            std::string("cannot rename ") + layout::kCheckpoint + " to " + layout::kCheckpointPrevious);
     check(H5Lmove(f, fresh.c_str(), f, layout::kCheckpoint, H5P_DEFAULT, H5P_DEFAULT),
           "cannot rename " + fresh + " to " + layout::kCheckpoint);
     staged_checkpoint.reset();
@@ -374,11 +380,15 @@ struct StoreWriter::Impl {
     h5::silence_errors();
     require_open();
     try {
-      // Order: appends first, the checkpoint last (see flush_checkpoint).
+      // Two phases. HDF5 writes the metadata of one H5Fflush in no particular order, so a checkpoint
+      // flushed together with the appends it counts could reach the disk before them (a kill then
+      // left a checkpoint naming a frame that was not there). So the appends are flushed first, and
+      // only then the checkpoint that counts them (see flush_checkpoint).
       flush_spacetime();
       flush_exits();
       flush_frames();
       flush_waves();
+      if (staged_checkpoint) check(H5Fflush(file.get(), H5F_SCOPE_GLOBAL), "H5Fflush failed");
       flush_checkpoint();
       check(H5Fflush(file.get(), H5F_SCOPE_GLOBAL), "H5Fflush failed");
     } catch (const StoreError& e) {
@@ -409,6 +419,11 @@ StoreWriter::StoreWriter(const std::filesystem::path& path, const std::vector<At
 StoreWriter::StoreWriter(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 
 StoreWriter StoreWriter::resume(const std::filesystem::path& path, StoreOptions options) {
+  (void)cut_back_to_checkpoint(path);
+  return reopen(path, options);
+}
+
+StoreWriter StoreWriter::reopen(const std::filesystem::path& path, StoreOptions options) {
   h5::silence_errors();
   auto impl = std::make_unique<Impl>();
   Impl& m = *impl;
@@ -573,6 +588,8 @@ void StoreWriter::close() {
   if (!m.file) return;
   h5::silence_errors();
   m.flush();
+  // A finished file keeps one checkpoint (the final state, for a resume that extends the run).
+  delete_if_exists(m.file.get(), layout::kCheckpointPrevious);
   m.vy.reset();
   m.phi.reset();
   m.time.reset();

@@ -7,9 +7,12 @@
 // last flush still points to. So this writer STAGES everything in memory and touches the file only
 // inside flush(): it writes the staged data, then H5Fflush()es. Between flushes the file on disk is
 // exactly the state of the last flush, whatever happens to the process. A kill inside flush() itself
-// (a few ms) can damage the newest compressed chunk of vy/phi; StoreReader then returns the rows
-// before it with a warning (docs/store.md has the measured rates). 1D datasets are stored unfiltered,
-// so their tail chunk is rewritten in place and cannot be damaged that way.
+// (a few ms) can leave the chunk being rewritten failing its checksum, objects after the checkpoint
+// half-written, or the datasets extended to different lengths: so the extendible datasets are
+// uncompressed (a chunk keeps its place, and its rewrite writes the same bytes for its old rows), each
+// checkpoint is flushed after what it counts, the previous checkpoint is kept until the next is whole,
+// and a resume rewrites the file from what its checkpoint counts (store_cut_back.h). StoreReader
+// returns the rows before a damaged chunk with a warning (docs/store.md has the measured rates).
 // SWMR was rejected: it forbids creating groups/datasets after the switch (we add a group per frame),
 // and a crashed SWMR file needs h5clear before ordinary tools can open it.
 //
@@ -38,7 +41,7 @@ namespace silo::store {
 struct StoreOptions {
   bool spacetime_float32 = false;      ///< store /spacetime/vy and phi as float32 (half the size; not bitwise)
   bool frames_float32 = false;         ///< store frame positions/velocities/radii as float32
-  int deflate_level = 1;               ///< /spacetime/vy and phi compression (0 = none, 1..9); 1D datasets are raw
+  int deflate_level = 0;               ///< /spacetime/vy and phi compression (0 = none, 1..9); 1D datasets are raw
   int frame_deflate_level = 1;         ///< frames (doubles compress little; level 1 is cheap)
   int checkpoint_deflate_level = 1;    ///< checkpoint (mostly for the zero wall histories)
   std::size_t spacetime_chunk_bytes = 1 << 16;  ///< target size of one [rows x height] chunk
@@ -53,12 +56,16 @@ class StoreWriter {
   /// Create `path` (truncating it unless options.overwrite is false), write the /scene attributes and
   /// flush, so even a run killed at once leaves a valid file with its scene. Throws StoreError.
   StoreWriter(const std::filesystem::path& path, const std::vector<Attribute>& scene, StoreOptions options = {});
-  /// Reopen a run file written by StoreWriter to continue it from its checkpoint (`silo run --resume`):
-  /// every appended dataset is cut back to what had been appended when /checkpoint was taken
-  /// (its attributes spacetime_columns, exits, frames), frames after it are deleted, and appends
-  /// continue from there. /scene, /waves and /checkpoint are kept until replaced. Throws StoreError if
-  /// the file is missing, not HDF5, has no checkpoint, or holds less than its checkpoint says.
+  /// Continue a run file from its checkpoint (`silo run --resume`): cut_back_to_checkpoint(path)
+  /// (store_cut_back.h: the file is rewritten to hold exactly what its newest whole checkpoint counts,
+  /// whatever a kill inside a flush left), then reopen(). Throws StoreError, leaving the file as it was,
+  /// if it is missing, not HDF5, has no whole checkpoint, or holds less than its checkpoint counts.
   static StoreWriter resume(const std::filesystem::path& path, StoreOptions options = {});
+  /// Reopen a file that cut_back_to_checkpoint() wrote (or any whole one) to append after its
+  /// checkpoint: every appended dataset is cut back to what /checkpoint counts (its attributes
+  /// spacetime_columns, exits, frames) and frames after it are deleted. /scene, /waves and /checkpoint
+  /// are kept until replaced. Editing in place, it fails on a file a kill left half-written: use resume().
+  static StoreWriter reopen(const std::filesystem::path& path, StoreOptions options = {});
   /// Calls close(); errors are swallowed (call close() yourself to see them).
   ~StoreWriter();
   StoreWriter(StoreWriter&&) noexcept;

@@ -8,7 +8,7 @@ gtest_discover_tests(test_app_pipeline PROPERTIES LABELS app DISCOVERY_TIMEOUT 3
 # The store tests create foreign files with the raw HDF5 C API, so they link HDF5 themselves.
 # HL: H5DSis_attached and friends, to check the dimension scales (store_self_describing_test.cpp).
 find_package(HDF5 REQUIRED COMPONENTS C HL)
-add_executable(test_app_store store_roundtrip_test.cpp store_errors_test.cpp store_crash_test.cpp store_self_describing_test.cpp
+add_executable(test_app_store store_roundtrip_test.cpp store_errors_test.cpp store_crash_test.cpp store_self_describing_test.cpp store_cut_back_test.cpp
                store_test_util.cpp)
 target_link_libraries(test_app_store PRIVATE silo_store hdf5::hdf5_hl HDF5::HDF5 GTest::gtest_main)
 gtest_discover_tests(test_app_store PROPERTIES LABELS app DISCOVERY_TIMEOUT 30)

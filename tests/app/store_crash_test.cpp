@@ -9,8 +9,10 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <random>
+#include <stdexcept>
 
 #include "app/store/store_error.h"
 #include "app/store/store_reader.h"
@@ -185,6 +187,35 @@ TEST(StoreCrash, DamagedTailChunkIsRecoveredWithAWarning) {
   EXPECT_TRUE(bitwise_equal(st.phi, std::vector<double>(phi.begin(), phi.begin() + 1024 * kHeights)));
 }
 
+// Runs `writer` in a forked child that calls its argument after each flush; SIGKILLs the child
+// `delay_us` after it reported `flushes` flushes (or when it stops) and returns how many it reported.
+int kill_after_flushes(int flushes, int delay_us, const std::function<void(const std::function<void()>&)>& writer) {
+  int fds[2];
+  if (::pipe(fds) != 0) throw std::runtime_error("pipe failed");
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::close(fds[0]);
+    try {
+      writer([fd = fds[1]] {
+        const char c = 'F';
+        if (::write(fd, &c, 1) != 1) ::_exit(3);
+      });
+    } catch (...) {
+      ::_exit(2);
+    }
+    ::_exit(0);
+  }
+  ::close(fds[1]);
+  int seen = 0;
+  char c;
+  while (seen < flushes && ::read(fds[0], &c, 1) == 1) ++seen;
+  if (delay_us > 0) ::usleep(static_cast<useconds_t>(delay_us));
+  ::kill(pid, SIGKILL);
+  ::close(fds[0]);
+  ::waitpid(pid, nullptr, 0);
+  return seen;
+}
+
 // Not a unit test (random kill times; run with --gtest_also_run_disabled_tests): a child appends and
 // flushes in a tight loop, the parent kills it after a random number of flushes, anywhere inside or
 // between flushes, and counts how often the file is unreadable or holds fewer columns than reported.
@@ -194,32 +225,16 @@ TEST(StoreCrash, DISABLED_KillAtRandomTimesStress) {
   int unreadable = 0, short_read = 0, recovered = 0, lost_rows = 0, trials = 200;
   for (int trial = 0; trial < trials; ++trial) {
     const auto path = dir.file("stress.h5");
-    int fds[2];
-    ASSERT_EQ(::pipe(fds), 0);
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-      ::close(fds[0]);
-      try {
-        StoreWriter w(path, {});
-        for (std::size_t b = 0;; ++b) {
-          const Batch d = batch(b % 8);
-          w.append_spacetime_columns(d.time_s, b == 0 ? kBinHeights : std::vector<double>{}, d.vy, d.phi);
-          w.flush();
-          char c = 'F';
-          if (::write(fds[1], &c, 1) != 1) ::_exit(3);
-        }
-      } catch (...) {
-        ::_exit(2);
-      }
-    }
-    ::close(fds[1]);
     const int wait_for = std::uniform_int_distribution<int>(1, 60)(rng);
-    int seen = 0;
-    char c;
-    while (seen < wait_for && ::read(fds[0], &c, 1) == 1) ++seen;
-    ::kill(pid, SIGKILL);
-    ::close(fds[0]);
-    ::waitpid(pid, nullptr, 0);
+    const int seen = kill_after_flushes(wait_for, 0, [&](const std::function<void()>& flushed) {
+      StoreWriter w(path, {});
+      for (std::size_t b = 0;; ++b) {
+        const Batch d = batch(b % 8);
+        w.append_spacetime_columns(d.time_s, b == 0 ? kBinHeights : std::vector<double>{}, d.vy, d.phi);
+        w.flush();
+        flushed();
+      }
+    });
     try {
       const SpacetimeData st = StoreReader(path).read_spacetime();
       const std::size_t flushed = static_cast<std::size_t>(seen) * kColumnsPerBatch;
@@ -237,12 +252,10 @@ TEST(StoreCrash, DISABLED_KillAtRandomTimesStress) {
 
 // Not a unit test (random kill times; run with --gtest_also_run_disabled_tests): as a run does, the child
 // appends spacetime columns, writes frames and replaces the checkpoint, flushing each time; the parent
-// kills it anywhere and then resumes the store and appends to it, as `silo run --resume` does.
-// Counts the stores that cannot be resumed or read after the resume. It FAILS today (18 Dec 2026): 1 of
-// 120 kills leaves a store whose resume fails ("cannot truncate /spacetime/vy (HDF5: addr overflow, addr
-// = 378007, size = 2240, eoa = 319638)": the chunk index on disk points past the end of allocated space
-// the superblock records), also with H5F_FSPACE_STRATEGY_NONE. The 1e6-step soak met the same class of
-// fault ("inflate() failed"). docs/hardening.md, "Soak".
+// kills it anywhere, resumes the store (cut back to its checkpoint, store_cut_back.h), appends to it,
+// and checks that it holds the columns its checkpoint counted, bit for bit, then the appended ones.
+// Before the cut-back (18 Dec 2026) 1-4 of 120 resumes failed ("cannot truncate /spacetime/vy (HDF5:
+// inflate() failed)", "the checkpoint expects 16 frames but /frames/000015 is missing"). docs/store.md.
 TEST(StoreCrash, DISABLED_KillThenResumeStress) {
   ScratchDir dir;
   std::mt19937 rng(11);
@@ -250,35 +263,19 @@ TEST(StoreCrash, DISABLED_KillThenResumeStress) {
   for (int trial = 0; trial < trials; ++trial) {
     const auto path = dir.file("stress.h5");
     std::filesystem::remove(path);
-    int fds[2];
-    ASSERT_EQ(::pipe(fds), 0);
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-      ::close(fds[0]);
-      try {
-        StoreWriter w(path, {});
-        for (std::size_t b = 0;; ++b) {
-          const Batch d = batch(b % 8);
-          w.append_spacetime_columns(d.time_s, b == 0 ? kBinHeights : std::vector<double>{}, d.vy, d.phi);
-          if (b % 2 == 0) (void)w.write_frame(test::make_snapshot(500, b));
-          if (b % 3 == 0) w.write_checkpoint(test::make_checkpoint(500 + b % 7, 900, 4, b));
-          w.flush();
-          char c = 'F';
-          if (::write(fds[1], &c, 1) != 1) ::_exit(3);
-        }
-      } catch (...) {
-        ::_exit(2);
-      }
-    }
-    ::close(fds[1]);
     const int wait_for = std::uniform_int_distribution<int>(2, 40)(rng);
-    int seen = 0;
-    char c;
-    while (seen < wait_for && ::read(fds[0], &c, 1) == 1) ++seen;
-    ::usleep(std::uniform_int_distribution<int>(0, 3000)(rng));
-    ::kill(pid, SIGKILL);
-    ::close(fds[0]);
-    ::waitpid(pid, nullptr, 0);
+    const int delay_us = std::uniform_int_distribution<int>(0, 3000)(rng);
+    const int seen = kill_after_flushes(wait_for, delay_us, [&](const std::function<void()>& flushed) {
+      StoreWriter w(path, {});
+      for (std::size_t b = 0;; ++b) {
+        const Batch d = batch(b % 8);
+        w.append_spacetime_columns(d.time_s, b == 0 ? kBinHeights : std::vector<double>{}, d.vy, d.phi);
+        if (b % 2 == 0) (void)w.write_frame(test::make_snapshot(500, b));
+        if (b % 3 == 0) w.write_checkpoint(test::make_checkpoint(500 + b % 7, 900, 4, b));
+        w.flush();
+        flushed();
+      }
+    });
     try {
       StoreWriter w = StoreWriter::resume(path, {});
       for (std::size_t b = 0; b < 3; ++b) {
@@ -293,7 +290,24 @@ TEST(StoreCrash, DISABLED_KillThenResumeStress) {
       continue;
     }
     try {
-      (void)StoreReader(path).read_spacetime();
+      // The resumed file holds the batches its checkpoint counted, bitwise, then the three appended.
+      const StoreReader reader(path);
+      const std::vector<Attribute> cp = reader.read_checkpoint_attributes();
+      const std::int64_t counted = std::get<std::int64_t>(*find_attribute(cp, "spacetime_columns"));
+      std::vector<double> expected;
+      auto add = [&](std::size_t b) {
+        const Batch d = batch(b);
+        expected.insert(expected.end(), d.time_s.begin(), d.time_s.end());
+      };
+      for (std::int64_t b = 0; b < counted / static_cast<std::int64_t>(kColumnsPerBatch); ++b)
+        add(static_cast<std::size_t>(b) % 8);
+      for (std::size_t b = 0; b < 3; ++b) add(b);
+      const SpacetimeData st = reader.read_spacetime();
+      if (!st.warning.empty() || !bitwise_equal(st.time_s, expected)) {
+        ++failed_read;
+        std::printf("trial %d: after the resume the spacetime holds %zu columns, expected %zu %s\n", trial,
+                    st.times(), expected.size(), st.warning.c_str());
+      }
     } catch (const StoreError& e) {
       ++failed_read;
       std::printf("trial %d: read after resume: %s\n", trial, e.what());

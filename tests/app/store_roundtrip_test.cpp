@@ -81,8 +81,8 @@ TEST(StoreRoundTrip, SpacetimeAppendedInBatchesConcatenates) {
   EXPECT_TRUE(bitwise_equal(st.phi, all_phi));
 }
 
-// The documented layout: vy is [time x height], chunked, shuffle+deflate, unlimited in time only.
-TEST(StoreRoundTrip, SpacetimeIsChunkedCompressedAndExtendible) {
+// The documented layout: vy is [time x height], chunked, Fletcher32 only, unlimited in time only.
+TEST(StoreRoundTrip, SpacetimeIsChunkedChecksummedAndExtendible) {
   ScratchDir dir;
   {
     StoreWriter w(dir.file("run.h5"), {});
@@ -113,8 +113,9 @@ TEST(StoreRoundTrip, SpacetimeIsChunkedCompressedAndExtendible) {
     size_t n = 0;
     filters.push_back(H5Pget_filter2(dcpl, static_cast<unsigned>(i), &flags, &n, nullptr, 0, nullptr, nullptr));
   }
-  EXPECT_NE(std::find(filters.begin(), filters.end(), H5Z_FILTER_DEFLATE), filters.end());
-  EXPECT_NE(std::find(filters.begin(), filters.end(), H5Z_FILTER_SHUFFLE), filters.end());
+  // A checksum, and no compression: an uncompressed chunk keeps its place and size when the growing tail
+  // is rewritten, so a kill inside a flush cannot lose the rows before it (store_cut_back.h).
+  EXPECT_EQ(filters, std::vector<H5Z_filter_t>{H5Z_FILTER_FLETCHER32});
   EXPECT_FALSE(H5Lexists(f, layout::kSpacetimePhi, H5P_DEFAULT) > 0);  // no phi given, none stored
   H5Pclose(dcpl);
   H5Sclose(space);
