@@ -67,7 +67,7 @@ std::string time_step_hint(const sim::SimConfig& c) {
 struct ResumeState {
   Scene scene;
   sim::Checkpoint checkpoint;
-  analysis::SpacetimeField field;
+  std::size_t columns = 0;             // spacetime columns stored up to the checkpoint (replayed from the store)
   std::vector<sim::ExitRecord> exits;
   std::vector<double> frame_times_s;  // the stored frames up to the checkpoint (the writer drops the rest)
   std::string store_path, dir;
@@ -185,19 +185,14 @@ ResumeState read_resume(const RunOptions& o) {
   for (const auto& set : o.sets) apply_override(r.scene, set);
   validate_scene(r.scene);
   r.checkpoint = reader.read_checkpoint();
-  // Only what was stored up to the checkpoint counts (the writer cuts the file back to it).
-  auto field = store::to_field(reader.read_spacetime());
-  const double t_cp = r.checkpoint.time_s;
-  std::size_t keep = 0;
-  while (keep < field.time_s.size() && field.time_s[keep] <= t_cp + 1e-12) ++keep;
-  field.time_s.resize(keep);
-  field.vy_m_per_s.resize(keep * field.height_m.size());
-  if (!field.phi.empty()) field.phi.resize(keep * field.height_m.size());
-  r.field = std::move(field);
   for (std::size_t k = 0; k < r.checkpoint.exit_tag.size(); ++k)
     r.exits.push_back({r.checkpoint.exit_tag[k], r.checkpoint.exit_time_s[k]});
   // (kept in a named vector: a pointer into the temporary one dangled, found by make test-asan)
   const std::vector<store::Attribute> checkpoint_attributes = reader.read_checkpoint_attributes();
+  // The file now holds exactly the columns its checkpoint counts (cut back above).
+  if (const auto* counted = store::find_attribute(checkpoint_attributes, "spacetime_columns");
+      counted && std::holds_alternative<std::int64_t>(*counted) && reader.has_spacetime())
+    r.columns = static_cast<std::size_t>(std::max<std::int64_t>(0, std::get<std::int64_t>(*counted)));
   const auto* frames_at_checkpoint = store::find_attribute(checkpoint_attributes, "frames");
   const std::int64_t kept = frames_at_checkpoint && std::holds_alternative<std::int64_t>(*frames_at_checkpoint)
                                 ? std::get<std::int64_t>(*frames_at_checkpoint)
@@ -308,11 +303,22 @@ int run_command(const GlobalOptions& g, const RunOptions& o) {
   RenderOutput* renderer = add_render_sink(consumer, scene, out, o.no_render, progress, first_frame);
   const ViewerSinks viewers = add_viewer_sinks(consumer, scene, out, o.no_render, resume ? &resume->frame_times_s : nullptr);
   if (resume) {
-    // The stored columns and exits feed the tracker and the panel again (not the store).
-    Frame before;
-    for (std::size_t k = 0; k < resume->field.n_times(); ++k) before.columns.push_back(resume->field.column(k));
-    before.exits = resume->exits;
-    consumer.replay(before);
+    // The stored columns and exits feed the tracker and the panel again (not the store), read from the
+    // store a batch at a time: a resume holds one batch of the record, not all of it (the 1e6-step soak's
+    // resumed segments held it for their whole run, 427 MB at the end; docs/hardening.md). The store
+    // sink opens the file for writing only at the first frame, after this.
+    constexpr std::size_t kReplayBatch = 2048;
+    const store::StoreReader stored(resume->store_path);
+    for (std::size_t first = 0; first == 0 || first < resume->columns; first += kReplayBatch) {
+      Frame before;
+      if (resume->columns > 0) {
+        const analysis::SpacetimeField batch =
+            store::to_field(stored.read_spacetime_rows(first, std::min(kReplayBatch, resume->columns - first)));
+        for (std::size_t k = 0; k < batch.n_times(); ++k) before.columns.push_back(batch.column(k));
+      }
+      if (first == 0) before.exits = resume->exits;
+      consumer.replay(before);
+    }
   }
 
   ConsumerThread consumer_thread(consumer);

@@ -74,28 +74,33 @@ StoreOutput::StoreOutput(const Scene& scene, OutputDir& out, std::vector<double>
 
 StoreOutput::StoreOutput(const Scene& scene, const std::string& path, std::vector<double> heights_m)
     : scene_(scene), heights_(std::move(heights_m)), last_flush_(std::chrono::steady_clock::now()) {
-  writer_ = std::make_unique<store::StoreWriter>(store::StoreWriter::reopen(path));
+  resume_path_ = path;
+}
+
+store::StoreWriter& StoreOutput::writer() {
+  if (!writer_) writer_ = std::make_unique<store::StoreWriter>(store::StoreWriter::reopen(resume_path_));
+  return *writer_;
 }
 
 void StoreOutput::consume(const Frame& f, const WaveTrackers& trackers) {
-  store::append_columns(*writer_, heights_, f.columns);
-  if (!f.exits.empty()) store::append_exit_records(*writer_, f.exits);
+  store::append_columns(writer(), heights_, f.columns);
+  if (!f.exits.empty()) store::append_exit_records(writer(), f.exits);
   if (f.draw && f.snapshot && scene_.output.store_frames)
-    writer_->write_frame(*f.snapshot, store::live_front_records(trackers.flow.live_fronts(), trackers.static_front.live_fronts()));
+    writer().write_frame(*f.snapshot, store::live_front_records(trackers.flow.live_fronts(), trackers.static_front.live_fronts()));
   const auto now = std::chrono::steady_clock::now();
-  if (f.checkpoint) writer_->write_checkpoint(*f.checkpoint);
+  if (f.checkpoint) writer().write_checkpoint(*f.checkpoint);
   if (f.checkpoint || std::chrono::duration<double>(now - last_flush_).count() > scene_.output.flush_interval_s) {
-    writer_->flush();
+    writer().flush();
     last_flush_ = now;
   }
 }
 
 void StoreOutput::finish(const analysis::RunWaves& report) {
   const auto [fronts, summary] = store::wave_records(report.flow);
-  writer_->write_waves(fronts, summary, store::layout::kWaves);
+  writer().write_waves(fronts, summary, store::layout::kWaves);
   const auto [static_fronts, static_summary] = store::wave_records(report.static_front);
-  writer_->write_waves(static_fronts, static_summary, store::layout::kWavesStatic);
-  writer_->close();
+  writer().write_waves(static_fronts, static_summary, store::layout::kWavesStatic);
+  writer().close();
 }
 
 }  // namespace silo::app

@@ -30,12 +30,16 @@ class StoreOutput : public FrameSink {
   // A new run.h5 (written as run.h5.partial until the run ends).
   StoreOutput(const Scene& scene, OutputDir& out, std::vector<double> heights_m);
   // Continue `path` from its checkpoint (--resume), once store::cut_back_to_checkpoint(path) has run.
+  // The file is reopened for writing at the first frame, so that the stored record can be read back
+  // for the replay until then (HDF5 does not open a file for reading that the process writes).
   StoreOutput(const Scene& scene, const std::string& path, std::vector<double> heights_m);
   void consume(const Frame& f, const WaveTrackers& trackers) override;
   void finish(const analysis::RunWaves& report) override;
 
  private:
+  store::StoreWriter& writer();
   const Scene& scene_;
+  std::string resume_path_;  // reopened by writer() at the first use
   std::unique_ptr<store::StoreWriter> writer_;
   std::vector<double> heights_;
   std::chrono::steady_clock::time_point last_flush_;

@@ -293,6 +293,38 @@ SpacetimeData StoreReader::read_spacetime() const {
   return out;
 }
 
+SpacetimeData StoreReader::read_spacetime_rows(std::size_t first, std::size_t count) const {
+  h5::silence_errors();
+  const Impl& m = *impl_;
+  const hid_t f = m.file.get();
+  Handle vy = h5::open_dataset(f, m.name, layout::kSpacetimeVy, 2, "a [time x height] array of vertical velocity, m/s");
+  Handle t = h5::open_dataset(f, m.name, layout::kSpacetimeTime, 1, "a 1D array of sample times, s");
+  const std::vector<hsize_t> dims = h5::shape(vy.get());
+  const hsize_t rows = std::min<hsize_t>(dims[0], h5::shape(t.get())[0]);
+  const hsize_t start = std::min<hsize_t>(first, rows), n = std::min<hsize_t>(count, rows - start);
+  SpacetimeData out;
+  out.height_m = h5::read_vector<double>(f, m.name, layout::kSpacetimeHeight, static_cast<long long>(dims[1]));
+  auto read = [&](hid_t dataset, const char* path, hsize_t columns, std::vector<double>& values) {
+    h5::require_numbers(dataset, m.name, path);
+    values.assign(static_cast<std::size_t>(n * columns), 0.0);
+    if (n == 0) return;
+    const int rank = columns == 1 && path == std::string(layout::kSpacetimeTime) ? 1 : 2;
+    Handle file_space = check(H5Dget_space(dataset), "H5Dget_space");
+    const hsize_t offset[2] = {start, 0}, size[2] = {n, columns};
+    check(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, offset, nullptr, size, nullptr), "H5Sselect");
+    Handle mem_space = check(H5Screate_simple(rank, size, nullptr), "H5Screate_simple");
+    check(H5Dread(dataset, H5T_NATIVE_DOUBLE, mem_space.get(), file_space.get(), H5P_DEFAULT, values.data()),
+          m.where() + ": cannot read rows " + std::to_string(start) + "-" + std::to_string(start + n - 1) + " of " + path);
+  };
+  read(t.get(), layout::kSpacetimeTime, 1, out.time_s);
+  read(vy.get(), layout::kSpacetimeVy, dims[1], out.vy_m_per_s);
+  if (h5::exists(f, layout::kSpacetimePhi)) {
+    Handle phi = h5::open_dataset(f, m.name, layout::kSpacetimePhi, 2, "a [time x height] array like vy");
+    read(phi.get(), layout::kSpacetimePhi, dims[1], out.phi);
+  }
+  return out;
+}
+
 std::vector<Attribute> StoreReader::read_scene_attributes() const {
   h5::silence_errors();
   const Impl& m = *impl_;

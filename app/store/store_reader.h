@@ -46,6 +46,9 @@ class StoreReader {
   /// /spacetime/{time,height,vy} and, if present, /spacetime/phi, converted to double.
   /// Throws StoreError if one is missing or the shapes disagree ([T x H], [T], [H]; phi like vy).
   SpacetimeData read_spacetime() const;
+  /// Rows [first, first + count) of the spacetime record (fewer at its end), for reading a long record a
+  /// piece at a time (the replay of `silo run --resume`). No recovery of damaged chunks: throws StoreError.
+  SpacetimeData read_spacetime_rows(std::size_t first, std::size_t count) const;
 
   /// Attributes of /scene (numbers, strings, lists of numbers), by name; empty if there is no /scene.
   std::vector<Attribute> read_scene_attributes() const;

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -276,6 +277,15 @@ TEST(StoreCrash, DISABLED_KillThenResumeStress) {
         flushed();
       }
     });
+    // SILO_STRESS_KEEP_DIR=D keeps a copy of each killed file whose resume fails, as D/trial_N.h5.
+    const char* keep_dir = std::getenv("SILO_STRESS_KEEP_DIR");
+    const auto killed_copy = dir.file("killed.h5");
+    if (keep_dir) std::filesystem::copy_file(path, killed_copy, std::filesystem::copy_options::overwrite_existing);
+    auto keep = [&] {
+      if (keep_dir)
+        std::filesystem::copy_file(killed_copy, std::filesystem::path(keep_dir) / ("trial_" + std::to_string(trial) + ".h5"),
+                                   std::filesystem::copy_options::overwrite_existing);
+    };
     try {
       StoreWriter w = StoreWriter::resume(path, {});
       for (std::size_t b = 0; b < 3; ++b) {
@@ -286,6 +296,7 @@ TEST(StoreCrash, DISABLED_KillThenResumeStress) {
       w.close();
     } catch (const StoreError& e) {
       ++failed_resume;
+      keep();
       std::printf("trial %d (killed after %d flushes): resume: %s\n", trial, seen, e.what());
       continue;
     }
@@ -305,6 +316,7 @@ TEST(StoreCrash, DISABLED_KillThenResumeStress) {
       const SpacetimeData st = reader.read_spacetime();
       if (!st.warning.empty() || !bitwise_equal(st.time_s, expected)) {
         ++failed_read;
+        keep();
         std::printf("trial %d: after the resume the spacetime holds %zu columns, expected %zu %s\n", trial,
                     st.times(), expected.size(), st.warning.c_str());
       }

@@ -81,8 +81,8 @@ bool mentions(const std::vector<std::string>& notes, const std::string& text) {
   return false;
 }
 
-// The rewrite of vy's tail chunk was cut (its checksum fails, in rows after the checkpoint): a plain
-// read loses the whole chunk, the resume recovers the 30 rows the checkpoint counts, bitwise.
+// The rewrite of vy's tail chunk was cut (its checksum fails, in rows after the checkpoint): a reader
+// and the resume both recover the 30 rows the checkpoint counts, bitwise; the 10 after it are dropped.
 TEST(StoreCutBack, ATornTailChunkStillGivesTheRowsTheCheckpointCounts) {
   ScratchDir dir;
   const auto path = dir.file("run.h5"), killed = dir.file("killed.h5");
