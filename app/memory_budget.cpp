@@ -108,10 +108,12 @@ MemoryEstimate estimate_run_memory(const Scene& s, bool draws_frames) {
                        2.0 * kept * ThinnedRecord::bytes_per_column(static_cast<std::size_t>(n_bins), 3)});
   }
   if (draws_frames) {
-    // Raw vy and its anomaly (app/render_output.h), 4096 columns each (SpacetimeHistory).
+    // Raw vy and its anomaly (app/render_output.h), 4096 columns each (SpacetimeHistory, a ThinnedRecord),
+    // and the means drawn from them each frame.
     e.items.push_back({"the live spacetime panel (2 × 4096 columns × " + std::to_string(static_cast<long long>(n_bins)) +
                            " bins)",
-                       2 * 4096.0 * n_bins * sizeof(double)});
+                       2 * 4096.0 * (ThinnedRecord::bytes_per_column(static_cast<std::size_t>(n_bins), 1) +
+                                     n_bins * sizeof(double))});
     const double px = static_cast<double>(s.output.frame_width_px) * s.output.frame_height_px;
     // RGBA render target, RGB readback, PNG and movie copies; the frame queue (4 frames) holds
     // x, y, z, vx, vy, vz, radius per particle.

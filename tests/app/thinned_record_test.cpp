@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "app/spacetime_history.h"
 #include "app/thinned_record.h"
 
 using silo::app::ThinnedRecord;
@@ -83,4 +84,25 @@ TEST(ThinnedRecord, ALateRowLandsInItsOwnSamplesColumn) {
   EXPECT_EQ(b[0], 1.5);  // the same samples, given late
   EXPECT_EQ(b[3], 13.0);  // samples 12-15, of which 12, 13 and 14 were given (15 would come at k = 20)
   EXPECT_TRUE(std::isnan(b[4])) << "samples 16-19 have no late row yet";
+}
+
+// The live panel's history (app/spacetime_history.h) keeps the whole time span, uniform in time, past
+// its cap. It used to average pairs of the older half at each overflow: after 100 samples into 8
+// columns its first column's time was 88.5 of 0-99, and the image showed nothing before it.
+TEST(SpacetimeHistory, PastItsCapItKeepsTheWholeSpanUniformly) {
+  silo::app::SpacetimeHistory h({0.5, 1.5, 2.5}, 8);
+  for (std::size_t k = 0; k < 100; ++k)
+    h.add(silo::analysis::Column{static_cast<double>(k), {1.0 * k, 2.0 * k}});  // short: the third bin is NaN
+  EXPECT_LE(h.columns(), 8u);
+  EXPECT_EQ(h.stride(), 16u);
+  const std::vector<double> t = h.times_s(), vy = h.vy_m_per_s();
+  ASSERT_EQ(t.size(), h.columns());
+  ASSERT_EQ(vy.size(), 3 * t.size());
+  for (std::size_t c = 0; c < t.size(); ++c) {
+    const double first = 16.0 * c, last = std::min(16.0 * c + 15, 99.0);
+    EXPECT_DOUBLE_EQ(t[c], 0.5 * (first + last)) << c;  // the mean time of the column's samples
+    EXPECT_DOUBLE_EQ(vy[3 * c], t[c]) << c;
+    EXPECT_DOUBLE_EQ(vy[3 * c + 1], 2 * t[c]) << c;
+    EXPECT_TRUE(std::isnan(vy[3 * c + 2])) << c;
+  }
 }
