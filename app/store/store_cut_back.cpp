@@ -2,7 +2,6 @@
 
 #include <hdf5.h>
 
-#include <array>
 #include <optional>
 
 #include "app/store/h5_util.h"
