@@ -70,15 +70,44 @@ TEST(WaveBeam, BandsInTheFlowAreCountedByBothEstimators) {
 }
 
 TEST(WaveBeam, SpeckleAloneHasNoFrequency) {
-  // The same column without bands, five seeds: no frequency is confirmed (the two estimators never both
-  // resolve and agree), and the reason is given.
-  for (unsigned seed : {3u, 4u, 5u, 6u, 7u}) {
-    const BeamFrequency b = measure(flowing_field(200, 1200, 5e-3, 100, 0, 0, 1.0, seed), 200, 5e-3, 100);
-    const Measured f = combine_frequencies(b.passages_hz, b.autocorrelation_hz);
-    EXPECT_FALSE(f.resolved) << seed << ": " << f.value << " (passages " << b.passages_hz.value << ", autocorrelation "
-                             << b.autocorrelation_hz.value << ")";
-    EXPECT_FALSE(f.reason.empty());
+  // The same column without bands, 20 seeds, sampled at 5 ms and at 20 ms (the rule's interval at
+  // E = 1e4, where the 0.05 s smoothing spans 3 samples): no frequency is confirmed, the reason is
+  // given, and each estimator alone resolves in at most 2 of 20. (Before the pooled autocorrelation
+  // and the noise from differences smooth_n + 1 samples apart, the autocorrelation resolved speckle in 32 of 40
+  // seeds at 5 ms and the passages in 40 of 40 at 20 ms.)
+  for (double dt : {5e-3, 2e-2}) {
+    int passages = 0, autocorrelation = 0;
+    for (unsigned seed = 100; seed < 120; ++seed) {
+      const int nt = static_cast<int>(std::lround(6.0 / dt));
+      const BeamFrequency b = measure(flowing_field(200, nt, dt, 100, 0, 0, 1.0, seed), 200, dt, 100);
+      const Measured f = combine_frequencies(b.passages_hz, b.autocorrelation_hz);
+      EXPECT_FALSE(f.resolved) << dt << " s, seed " << seed << ": " << f.value << " (passages " << b.passages_hz.value
+                               << ", autocorrelation " << b.autocorrelation_hz.value << ")";
+      EXPECT_FALSE(f.reason.empty());
+      passages += b.passages_hz.resolved;
+      autocorrelation += b.autocorrelation_hz.resolved;
+    }
+    EXPECT_LE(passages, 2) << dt;
+    EXPECT_LE(autocorrelation, 2) << dt;
   }
+}
+
+TEST(WaveBeam, FewSlowBandsAtCoarseSamplingAreCounted) {
+  // E = 1e4 on the paper scene: bands every 2.5 s rising at 50 m/s, four of them in a 10 s record
+  // sampled every 20 ms, 1 m/s deep under speckle of 1 m/s, 20 seeds. Both estimators resolve in every
+  // seed and agree in at least 16, at 0.4 Hz within 3 %. (Before: the autocorrelation took a band's
+  // own width, 0.12 s, for its repeat and the two agreed in 5 of 20.)
+  int agreed = 0;
+  for (unsigned seed = 100; seed < 120; ++seed) {
+    const BeamFrequency b = measure(flowing_field(250, 500, 0.02, 50, 2.5, 1.0, 1.0, seed), 250, 0.02, 50);
+    ASSERT_TRUE(b.passages_hz.resolved) << seed << ": " << b.passages_hz.reason;
+    ASSERT_TRUE(b.autocorrelation_hz.resolved) << seed << ": " << b.autocorrelation_hz.reason;
+    const Measured f = combine_frequencies(b.passages_hz, b.autocorrelation_hz);
+    if (!f.resolved) continue;
+    ++agreed;
+    EXPECT_NEAR(f.value * 2.5, 1.0, 0.03) << seed << ": " << f.value;
+  }
+  EXPECT_GE(agreed, 16);
 }
 
 TEST(WaveBeam, TooShortARecordSaysWhatItNeeds) {
