@@ -12,6 +12,9 @@ add_executable(test_app_store store_roundtrip_test.cpp store_errors_test.cpp sto
                store_test_util.cpp)
 target_link_libraries(test_app_store PRIVATE silo_store hdf5::hdf5_hl HDF5::HDF5 GTest::gtest_main)
 gtest_discover_tests(test_app_store PROPERTIES LABELS app DISCOVERY_TIMEOUT 30)
+# RSS of a long store, by part (docs/hardening.md): a benchmark, not a test.
+add_executable(silo_store_rss_bench bench_store_rss.cpp store_test_util.cpp)
+target_link_libraries(silo_store_rss_bench PRIVATE silo_store hdf5::hdf5_hl HDF5::HDF5 GTest::gtest)
 
 # The GUI test needs a display: CTest runs it under a virtual X server (xvfb-run -a), where a missing
 # display is a failure (SILO_GUI_REQUIRE_DISPLAY=1), and once without DISPLAY for the one-line refusal.
