@@ -56,9 +56,11 @@ std::vector<std::size_t> deep_minima(const std::vector<double>& b, double promin
   return out;
 }
 
-// Bartlett's factor B = 1 + 2 Σ_{k≥1} ρ(k)² of white noise through the filter with impulse response h:
-// ρ is the autocorrelation of h.
-double bartlett_factor(const std::vector<double>& h) {
+// Bartlett's factor B = 1 + 2 Σ_{k≥1} ρ(k)² of white noise after a centred box of m samples and the
+// central difference (x_{k+1} − x_{k−1})/2: ρ is the autocorrelation of that filter's impulse response.
+double bartlett_factor(std::size_t m) {
+  std::vector<double> h(m + 2, 0.0);
+  for (std::size_t i = 0; i < m; ++i) h[i + 2] += 0.5 / m, h[i] -= 0.5 / m;
   double r0 = 0, b = 1;
   for (double x : h) r0 += x * x;
   for (std::size_t k = 1; k < h.size(); ++k) {
@@ -69,26 +71,15 @@ double bartlett_factor(const std::vector<double>& h) {
   return b;
 }
 
-// The derivative of a Gaussian of σ = `sigma` samples, truncated at ±4σ: h_i = −i e^{−i²/2σ²}, i = −R … R.
-std::vector<double> gaussian_derivative(double sigma) {
-  const auto reach = static_cast<long>(std::ceil(4 * sigma));
-  std::vector<double> h;
-  for (long i = -reach; i <= reach; ++i)
-    h.push_back(-static_cast<double>(i) * std::exp(-0.5 * static_cast<double>(i * i) / (sigma * sigma)));
-  return h;
-}
-
 // Lag (in samples, refined by a parabola) of the highest point of an autocorrelation's first hump above
 // 0.15 after its first negative value, if it stands out of the noise; NaN otherwise (NaN entries end
 // the search; a later maximum would be a multiple of the period). Against the null of speckle (white
 // noise through the same smoothing and difference), R(τ) from N(τ) pairs has the standard error
 // σ_R = sqrt(B / N(τ)) (Bartlett, B from bartlett_factor); the repeat must reach 2.5 σ_R. Speckle alone
 // still passes that at some heights (the search over many lags), which is why the heights must also
-// repeat together (measure()); the silo fields' repeats are 0.2–0.6 at 2.5–10 σ_R. The search starts
-// at `min_lag`: a band's own correlation (its width) must have ended first.
-double first_acf_peak(const std::vector<double>& acf, const std::vector<double>& pairs, double bartlett,
-                      std::size_t min_lag) {
-  std::size_t i = std::max<std::size_t>(1, min_lag);
+// repeat together (measure()); the silo fields' repeats are 0.2–0.6 at 2.5–10 σ_R.
+double first_acf_peak(const std::vector<double>& acf, const std::vector<double>& pairs, double bartlett) {
+  std::size_t i = 1;
   while (i < acf.size() && std::isfinite(acf[i]) && acf[i] >= 0) ++i;
   for (++i; i + 1 < acf.size(); ++i) {
     if (!std::isfinite(acf[i + 1]) || !std::isfinite(acf[i - 1])) return kNaN;
@@ -104,46 +95,6 @@ double first_acf_peak(const std::vector<double>& acf, const std::vector<double>&
     }
   }
   return kNaN;
-}
-
-// One height's autocorrelation sums for lags 0 … n/2 − 1: of the beam's smoothed rate of change d
-// (Σ d_k d_{k+τ}) and of its detrended level s (Σ s_k s_{k+τ}), each in units of its variance, and
-// the number of defined pairs N(τ).
-struct HeightAcf {
-  std::vector<double> products, level_products, pairs;
-};
-
-// The lag (samples) of the first repeat of the heights' pooled autocorrelation, leaving out height
-// `skip` (skip ≥ size: none):
-//
-//   R(τ) = Σ_r P_r(τ) / Σ_r N_r(τ),   P_r = Σ_k d_k d_{k+τ} / var_r,
-//
-// defined where the pairs are at least half those at zero lag. Each height weighs as its defined
-// pairs; under the null of speckle the heights are independent (their beams share no bin), so R has
-// the standard error sqrt(B / Σ N_r(τ)) and first_acf_peak applies to the pool. Pooling gains what
-// the short record lacks: at E = 1e4 a 10 s drain holds three or four periods, and one height alone
-// often has too few pairs at the period's lag to stand out.
-double pooled_repeat(const std::vector<HeightAcf>& acfs, std::size_t skip, double bartlett) {
-  const std::size_t n = acfs.front().products.size();
-  std::vector<double> num(n, 0.0), level(n, 0.0), den(n, 0.0);
-  for (std::size_t r = 0; r < acfs.size(); ++r) {
-    if (r == skip) continue;
-    for (std::size_t lag = 0; lag < n; ++lag)
-      num[lag] += acfs[r].products[lag], level[lag] += acfs[r].level_products[lag], den[lag] += acfs[r].pairs[lag];
-  }
-  if (!(den[0] > 0)) return kNaN;
-  // The rate of change of a band train has its first negative lobe at the speckle's own scale (the
-  // smoothing), and may turn positive again while one band still correlates with itself: at E = 1e4
-  // the bands last ~0.5 s, and (with the first filter) a hump at 0.12 s was taken for the repeat. So the search starts where the pooled level's correlation first goes negative: past a
-  // band's own width.
-  std::vector<double> acf(n, kNaN);
-  std::size_t min_lag = n;
-  for (std::size_t lag = 0; lag < n; ++lag)
-    if (den[lag] >= 0.5 * den[0]) {
-      acf[lag] = num[lag] / den[lag];
-      if (min_lag == n && level[lag] < 0) min_lag = lag;
-    }
-  return first_acf_peak(acf, den, bartlett, min_lag);
 }
 
 }  // namespace
@@ -242,11 +193,10 @@ BeamFrequency BeamHistory::measure(double u, double dt_s) const {
   const auto smooth_n = static_cast<std::size_t>(std::max(1.0, std::round(p_.smoothing_s / dt)));
   std::size_t nfft = 1;
   while (nfft < n) nfft *= 2;
-  std::vector<double> f_heights, f_errors, spans;
-  std::vector<HeightAcf> acfs;
-  const std::vector<double> rate_kernel = gaussian_derivative(std::max(1.0, p_.rate_smoothing_s / dt));
-  const double bartlett = bartlett_factor(rate_kernel);
+  std::vector<double> f_heights, f_errors, spans, f_acf;
+  const double bartlett = bartlett_factor(smooth_n);
   Eigen::FFT<double> fft;
+  int n_spectra = 0;
   for (std::size_t jr = H; jr + H < n_bins_; jr += 2 * H + 1) {
     const std::vector<double> b = beam(jr, shift, H);
     std::vector<std::size_t> defined;
@@ -329,62 +279,33 @@ BeamFrequency BeamHistory::measure(double u, double dt_s) const {
       f_errors.push_back(iv.size() >= 2 ? f_r * (sd / mean) / std::sqrt(static_cast<double>(iv.size())) : 0.5 * f_r);
       spans.push_back(span);
     }
-    // Autocorrelation of the beam's rate of change, smoothed by a Gaussian of σ = `rate_smoothing_s`
-    // (the bands' rise and fall; a slow trend has none), over the defined samples: R(τ) = Σ d_k
-    // d_{k+τ} / N(τ), N(τ) the defined pairs, through the power spectrum (Wiener–Khinchin,
-    // zero-padded to 2 nfft). Its gain ∝ f e^{−(2π f σ)²/2} peaks at 1/(2πσ) = 3.2 Hz, passes the bands
-    // (0.3–5 Hz) and cuts the white speckle above ~10 Hz, with no null in between. The difference over
-    // ±1 sample of the box-smoothed beam used first weighed the speckle up to the box's cut-off (gain
-    // ∝ f), and at E = 1e4 (soft, broad bands) the repeat a person sees stood at 0.125 in it, below the
-    // noise. The level itself is no better: the trend's T/3 box leaves a rebound near 2T/9 in it.
+    // Autocorrelation of the smoothed beam's rate of change (the bands' sharp edges; the slow trend has
+    // none), over the defined samples: R(τ) = Σ d_k d_{k+τ} / N(τ), N(τ) the defined pairs, through
+    // the power spectrum (Wiener–Khinchin, zero-padded to 2 nfft).
     std::vector<double> dd(2 * nfft, 0.0), gg(2 * nfft, 0.0);
     double dmean = 0;
-    std::size_t n_diff = 0;
-    const std::size_t reach = rate_kernel.size() / 2;
     for (std::size_t k : defined) {
-      if (k < reach || k + reach >= n) continue;
-      double v = 0;
-      for (std::size_t i = 0; i < rate_kernel.size(); ++i) v += rate_kernel[i] * filled[k + reach - i];
-      dd[k] = v;
-      gg[k] = 1.0;
-      dmean += v;
-      ++n_diff;
+      const std::size_t a = k > 0 ? k - 1 : k, c = k + 1 < n ? k + 1 : k;
+      dd[k] = (smooth[c] - smooth[a]) / static_cast<double>(c - a);
+      dmean += dd[k];
     }
-    if (n_diff < 16) continue;
-    dmean /= static_cast<double>(n_diff);
-    for (std::size_t k = 0; k < n; ++k)
-      if (gg[k] > 0) dd[k] -= dmean;
-    std::vector<double> ss(2 * nfft, 0.0);
-    double smean = 0;
-    for (std::size_t k = 0; k < n; ++k)
-      if (gg[k] > 0) smean += detrended[k];
-    smean /= static_cast<double>(n_diff);
-    for (std::size_t k = 0; k < n; ++k)
-      if (gg[k] > 0) ss[k] = detrended[k] - smean;
-    std::vector<std::complex<double>> sd, sg, sl;
+    dmean /= static_cast<double>(defined.size());
+    for (std::size_t k : defined) dd[k] -= dmean, gg[k] = 1.0;
+    std::vector<std::complex<double>> sd, sg;
     fft.fwd(sd, dd);
     fft.fwd(sg, gg);
-    fft.fwd(sl, ss);
-    for (auto* spectrum : {&sd, &sg, &sl})
-      for (auto& x : *spectrum) x = std::norm(x);
-    std::vector<double> rd, rg, rl;
+    for (auto& x : sd) x = std::norm(x);
+    for (auto& x : sg) x = std::norm(x);
+    std::vector<double> rd, rg;
     fft.inv(rd, sd);
     fft.inv(rg, sg);
-    fft.inv(rl, sl);
-    if (!(rd[0] > 0) || !(rl[0] > 0)) continue;
-    // This height's products in units of its own variance, and its pair counts, for the pool.
-    const double var = rd[0] / rg[0];
-    HeightAcf h;
-    const double level_var = rl[0] / rg[0];
-    h.products.resize(n / 2);
-    h.level_products.resize(n / 2);
-    h.pairs.resize(n / 2);
-    for (std::size_t lag = 0; lag < n / 2; ++lag) {
-      h.products[lag] = rd[lag] / var;
-      h.level_products[lag] = rl[lag] / level_var;
-      h.pairs[lag] = std::max(0.0, rg[lag]);
-    }
-    acfs.push_back(std::move(h));
+    if (!(rd[0] > 0)) continue;
+    std::vector<double> acf(n / 2, kNaN), pairs(n / 2, 0.0);
+    for (std::size_t lag = 0; lag < n / 2; ++lag)
+      if (rg[lag] >= 0.5 * rg[0]) acf[lag] = (rd[lag] / rg[lag]) / (rd[0] / rg[0]), pairs[lag] = rg[lag];
+    const double lag_s = first_acf_peak(acf, pairs, bartlett);
+    if (std::isfinite(lag_s)) f_acf.push_back(1.0 / (lag_s * dt));
+    ++n_spectra;
   }
   if (r.reference_heights == 0) {
     r.passages_hz = r.autocorrelation_hz =
@@ -409,41 +330,34 @@ BeamFrequency BeamHistory::measure(double u, double dt_s) const {
     }
     r.passages_hz = Measured::of(f, std::hypot(std::max(scatter, median_of(f_errors)), f * tau / median_of(spans)));
   }
-  // Autocorrelation: the heights' products pooled (pooled_repeat), its first repeat; the heights see
-  // the same train, so each must not carry it alone: leaving any one height out must still repeat.
-  // Their leave-one-out lags give the jackknife error, ⊕ one lag step.
-  if (acfs.size() < 2) {
+  // Autocorrelation: the median of the heights' own repeats, once two heights have one
+  // (the mean over heights blurs them: the bands' spacing drifts with height); its error from their
+  // scatter (a quarter of f for a single height) ⊕ one lag step.
+  if (n_spectra == 0 || f_acf.size() < std::min<std::size_t>(2, n_spectra)) {
     r.autocorrelation_hz = Measured::unresolved(
-        "autocorrelation: " + std::to_string(acfs.size()) + " height(s) in the flowing region for 30 % of the " +
-        fmt(T) + " s record (needs two)");
+        "autocorrelation: " + std::to_string(f_acf.size()) + " of " + std::to_string(n_spectra) +
+        " heights repeat within half the " + fmt(T) +
+        " s record (needs two; 2 periods, and a first maximum after the first negative value of 0.15 "
+        "and 2.5 standard errors of speckle)");
     return r;
   }
-  const double lag_all = pooled_repeat(acfs, acfs.size(), bartlett);
-  if (!std::isfinite(lag_all)) {
-    r.autocorrelation_hz = Measured::unresolved(
-        "autocorrelation: the " + std::to_string(acfs.size()) + " heights' pooled autocorrelation does not repeat within half the " +
-        fmt(T) + " s record (needs 2 periods, and a first maximum after the first negative value of 0.15 and 2.5 "
-        "standard errors of speckle)");
+  const double f = median_of(f_acf);
+  // The heights must repeat together: a wave train has one period up the column, speckle a random lag at
+  // each height. Their median absolute deviation must be within 30 % of f.
+  std::vector<double> dev;
+  for (double x : f_acf) dev.push_back(std::abs(x - f));
+  if (f_acf.size() >= 2 && median_of(dev) > 0.3 * f) {
+    r.autocorrelation_hz = Measured::unresolved("autocorrelation: the heights' repeats disagree (median " + fmt(f) +
+                                                " Hz, median deviation " + fmt(median_of(dev)) + " Hz)");
     return r;
   }
-  std::vector<double> lag_without;
-  for (std::size_t skip = 0; skip < acfs.size(); ++skip) {
-    const double lag = pooled_repeat(acfs, skip, bartlett);
-    if (!std::isfinite(lag)) {
-      r.autocorrelation_hz = Measured::unresolved(
-          "autocorrelation: the repeat at " + fmt(lag_all * dt) + " s rests on one height (without height " +
-          std::to_string(skip + 1) + " of " + std::to_string(acfs.size()) + " the rest do not repeat)");
-      return r;
-    }
-    lag_without.push_back(lag);
+  double scatter = 0.25 * f;
+  if (f_acf.size() >= 2) {
+    double m, sd;
+    mean_std(f_acf, m, sd);
+    scatter = 1.2533 * sd / std::sqrt(static_cast<double>(f_acf.size()));
   }
-  // Jackknife: σ² = (n − 1)/n Σ (ℓ_i − ℓ̄)².
-  double mean_lag, sd_lag;
-  mean_std(lag_without, mean_lag, sd_lag);
-  const double nh = static_cast<double>(acfs.size());
-  const double jack = std::sqrt((nh - 1) * (nh - 1) / nh) * sd_lag;  // sd uses n − 1
-  const double f = 1.0 / (lag_all * dt);
-  r.autocorrelation_hz = Measured::of(f, f * std::hypot(jack, 1.0) / lag_all);
+  r.autocorrelation_hz = Measured::of(f, std::hypot(scatter, f * f * dt));
   return r;
 }
 

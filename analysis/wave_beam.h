@@ -18,27 +18,25 @@
 //   passages: each beam box-smoothed over `smoothing_s`, its slow trend (a centred box mean over T/3:
 //     the column speeding up as the flowing zone grows) removed; its minima (the bands: vy most
 //     negative) whose prominence is at least `prominence_fraction` × (P95 − P5), and 6 times the
-//     smoothed beam's noise (the robust scale of its differences over smooth_n + 1 samples, / √2), are
-//     passages; a height with ≥ 3 passages gives f_r = (n − 1)/(t_last − t_first) ± f_r cv/sqrt(n − 1)
-//     (cv of its intervals). f = median f_r over heights; the heights see the same bands, so
-//     σ_f = max(1.2533 std(f_r)/sqrt(n_r), median σ_r) ⊕ f·τ/(t_last − t_first) (the timing of a
-//     passage ~ the smoothing τ).
+//     smoothed beam's noise (from the raw beam's 1- and 2-sample differences), are passages; a height
+//     with ≥ 3 passages gives f_r = (n − 1)/(t_last − t_first) ± f_r cv/sqrt(n − 1) (cv of its intervals).
+//     f = median f_r over heights; the heights see the same bands, so σ_f = max(1.2533 std(f_r)/sqrt(n_r),
+//     median σ_r) ⊕ f·τ/(t_last − t_first) (the timing of a passage ~ the smoothing τ).
 //   autocorrelation (the power spectrum's Fourier transform, Wiener–Khinchin): of each smoothed beam's
-//     rate of change smoothed by a Gaussian of σ = `rate_smoothing_s` (0.05 s: the bands' rise and fall;
-//     a slow trend has none; gain ∝ f e^{−(2π f σ)²/2}, which peaks at 3.2 Hz, passes 0.3–5 Hz and cuts
-//     the white speckle above ~10 Hz), normalised by its variance and pooled over the heights,
-//     R(τ) = Σ_r Σ_k d_k d_{k+τ}/var_r / Σ_r N_r(τ) (N the defined pairs); τ* = its first maximum that
-//     reaches 0.15 after its first negative value, searched only past a band's own width (where the
-//     pooled autocorrelation of the detrended level first goes negative), standing 2.5 standard errors
-//     of speckle out (Bartlett, sqrt(B/Σ N_r): the heights' beams share no bin) and within T/2 (two
-//     periods). A train has one period up the column, so every pool that leaves out one height must
-//     repeat too (else "rests on one height"); their jackknife scatter ⊕ one lag step is the error.
-//     This replaced (24 Dec) a median over heights of the autocorrelation of each beam's difference
-//     over ±1 sample, each height repeating on its own and two agreeing within 30 %: on speckle alone
-//     that resolved 32 of 40 seeds at 5 ms, and at E = 1e4 (soft, broad bands; the rule samples every
-//     0.02 s) it took a band's own width for its repeat, and single heights lacked the pairs to stand
-//     out. The level's own autocorrelation was tried too: the trend's T/3 box leaves a rebound near
-//     2T/9 in it (2.2 s on the LAMMPS record at E = 1e7, where the bands come every 1 s).
+//     rate of change (the bands' sharp edges; the slow trend has none), normalised by the number of
+//     defined pairs at each lag; per height τ* = its first maximum after the first negative value that
+//     reaches 0.15, if that stands 2.5 standard errors of speckle out (Bartlett) and lies within T/2 (two
+//     periods); f = median 1/τ* over heights, once two of them have one and they agree (median
+//     absolute deviation ≤ 30 % of f: a train repeats together up the column, speckle at random lags),
+//     σ_f from their scatter ⊕ one lag step.
+//     Tried (24 Dec) and not kept: pooling the heights' autocorrelations (one pool, a jackknife over
+//     heights), with this filter or with the rate of change smoothed by a Gaussian of 0.05 s. It
+//     removed speckle's single-height repeats (32 of 40 seeds at 5 ms resolved the autocorrelation
+//     alone here; the passages keep the combined frequency from them) and resolved four slow bands
+//     in 10 s at 0.02 s, but on silo's paper scene at E = 1e7 the period drifts with height (0.94 s at
+//     100 m to 1.14 s at 300 m on the LAMMPS record) and the pool blurred the ~1 s repeat below 0.15:
+//     3.0 s against the passages' 1.15 Hz, refused, in both replicas; at E = 1e4 it gained nothing on
+//     silo's replicas (1 of 3, as here).
 // The frequency is reported only when both resolve and agree (combine_frequencies). A periodogram needs ≥ 3 periods in the record to put its peak
 //     away from the red background; at E = 1e4–1e5 a 10 s drain holds 3–4 (f ≈ 0.35–0.4 Hz), so it
 //     could not resolve them.
@@ -57,7 +55,7 @@ namespace silo::analysis {
 // What the beam estimators measure.
 struct BeamFrequency {
   Measured passages_hz;          // pulse passages at the reference heights
-  Measured autocorrelation_hz;   // first repeat of the heights' pooled autocorrelation
+  Measured autocorrelation_hz;   // first repeat of the beams' mean autocorrelation
   int reference_heights = 0;     // beams long enough to read (≥ 30 % of the record defined)
   double record_s = 0;           // the record's length
 };
@@ -66,7 +64,6 @@ struct BeamFrequency {
 struct BeamParams {
   int half_width_bins = 24;            // H: the beam spans 2H + 1 bins (a tenth of the flowing column if shorter, ≥ 8)
   double smoothing_s = 0.05;           // box smoothing of a beam before its minima are found
-  double rate_smoothing_s = 0.05;      // the autocorrelation reads the rate of change smoothed by a Gaussian of this σ
   double prominence_fraction = 0.3;    // a passage's prominence, in units of the beam's P95 − P5
   double noise_prominence = 6;         // … and in units of the smoothed beam's noise
   std::size_t max_values = std::size_t{1} << 24;  // history cap (values) before decimating in time

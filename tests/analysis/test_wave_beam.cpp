@@ -72,11 +72,11 @@ TEST(WaveBeam, BandsInTheFlowAreCountedByBothEstimators) {
 TEST(WaveBeam, SpeckleAloneHasNoFrequency) {
   // The same column without bands, 20 seeds, sampled at 5 ms and at 20 ms (the rule's interval at
   // E = 1e4, where the 0.05 s smoothing spans 3 samples): no frequency is confirmed, the reason is
-  // given, and each estimator alone resolves in at most 2 of 20. (Before the pooled autocorrelation
-  // and the noise from differences smooth_n + 1 samples apart, the autocorrelation resolved speckle in 32 of 40
-  // seeds at 5 ms and the passages in 40 of 40 at 20 ms.)
+  // given, and the passages resolve in at most 2 of 20. (Before the passages' noise came from the raw
+  // beam's differences they resolved speckle in 20 of 20 at 20 ms. The autocorrelation alone still
+  // resolves speckle at single heights, 15 of 20 at 5 ms: that is why the passages must agree.)
   for (double dt : {5e-3, 2e-2}) {
-    int passages = 0, autocorrelation = 0;
+    int passages = 0;
     for (unsigned seed = 100; seed < 120; ++seed) {
       const int nt = static_cast<int>(std::lround(6.0 / dt));
       const BeamFrequency b = measure(flowing_field(200, nt, dt, 100, 0, 0, 1.0, seed), 200, dt, 100);
@@ -85,29 +85,28 @@ TEST(WaveBeam, SpeckleAloneHasNoFrequency) {
                                << ", autocorrelation " << b.autocorrelation_hz.value << ")";
       EXPECT_FALSE(f.reason.empty());
       passages += b.passages_hz.resolved;
-      autocorrelation += b.autocorrelation_hz.resolved;
     }
     EXPECT_LE(passages, 2) << dt;
-    EXPECT_LE(autocorrelation, 2) << dt;
   }
 }
 
-TEST(WaveBeam, FewSlowBandsAtCoarseSamplingAreCounted) {
+TEST(WaveBeam, FewSlowBandsAtCoarseSamplingArePassed) {
   // E = 1e4 on the paper scene: bands every 2.5 s rising at 50 m/s, four of them in a 10 s record
-  // sampled every 20 ms, 1 m/s deep under speckle of 1 m/s, 20 seeds. Both estimators resolve in every
-  // seed and agree in at least 16, at 0.4 Hz within 3 %. (Before: the autocorrelation took a band's
-  // own width, 0.12 s, for its repeat and the two agreed in 5 of 20.)
+  // sampled every 20 ms, 1 m/s deep under speckle of 1 m/s, 20 seeds. The passages give 0.4 Hz within
+  // 3 % in every seed. The autocorrelation confirms them in none (0 of 20, 24 Dec): one height holds too
+  // few pairs at a 2.5 s lag to stand out, as on silo's E = 1e4 replicas (pooled over the heights it
+  // confirmed 20 of 20, but blurred the period that drifts with height at E = 1e7: analysis/wave_beam.h).
   int agreed = 0;
   for (unsigned seed = 100; seed < 120; ++seed) {
     const BeamFrequency b = measure(flowing_field(250, 500, 0.02, 50, 2.5, 1.0, 1.0, seed), 250, 0.02, 50);
     ASSERT_TRUE(b.passages_hz.resolved) << seed << ": " << b.passages_hz.reason;
-    ASSERT_TRUE(b.autocorrelation_hz.resolved) << seed << ": " << b.autocorrelation_hz.reason;
+    EXPECT_NEAR(b.passages_hz.value * 2.5, 1.0, 0.03) << seed << ": " << b.passages_hz.value;
     const Measured f = combine_frequencies(b.passages_hz, b.autocorrelation_hz);
     if (!f.resolved) continue;
     ++agreed;
-    EXPECT_NEAR(f.value * 2.5, 1.0, 0.03) << seed << ": " << f.value;
+    EXPECT_NEAR(f.value * 2.5, 1.0, 0.05) << seed << ": " << f.value;
   }
-  EXPECT_GE(agreed, 16);
+  std::printf("the autocorrelation confirmed the passages in %d of 20 seeds\n", agreed);
 }
 
 TEST(WaveBeam, TooShortARecordSaysWhatItNeeds) {
