@@ -352,19 +352,21 @@ bool has_filter(hid_t dataset, H5Z_filter_t filter) {
   return false;
 }
 
-// Rows [first, first + n) of a 1D or 2D dataset into out (as `mem_type`); false on a read error.
-bool read_rows(hid_t dataset, hid_t mem_type, hsize_t first, hsize_t n, hsize_t columns, int rank, hid_t dxpl, void* out) {
+}  // namespace
+
+bool read_rows(hid_t dataset, hid_t mem_type, hsize_t first, hsize_t n, hsize_t columns, int rank, hid_t dxpl, void* out,
+               std::string* error) {
   if (n == 0) return true;
   Handle file_space = check(H5Dget_space(dataset), "H5Dget_space");
   const hsize_t start[2] = {first, 0}, count[2] = {n, columns};
   check(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr), "H5Sselect");
   Handle mem_space = check(H5Screate_simple(rank, count, nullptr), "H5Screate_simple");
   if (H5Dread(dataset, mem_type, mem_space.get(), file_space.get(), dxpl, out) >= 0) return true;
-  last_error();
+  const std::string message = last_error();
+  if (error) *error = message;
   return false;
 }
 
-}  // namespace
 
 template <class T>
 std::vector<T> read_counted_rows(hid_t dataset, const std::string& path, hsize_t n, std::vector<std::string>& notes) {

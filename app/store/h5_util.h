@@ -115,6 +115,12 @@ std::vector<T> read_all(hid_t dataset, const std::string& file, const std::strin
 /// damaged by a writer killed mid-flush). Returns the rows read.
 hsize_t read_rows_prefix(hid_t dataset, hsize_t rows, hsize_t cols, double* out);
 
+/// Rows [first, first + n) of a 1D or 2D dataset (`columns` values each; `rank` the dataset's) into out,
+/// as `mem_type`, with transfer properties `dxpl`; false on a read error, whose HDF5 message goes to
+/// `error` if given (the error stack is cleared either way).
+bool read_rows(hid_t dataset, hid_t mem_type, hsize_t first, hsize_t n, hsize_t columns, int rank, hid_t dxpl, void* out,
+               std::string* error = nullptr);
+
 /// The first `n` rows of an extendible (1D or 2D) dataset that a checkpoint counts, for a file a kill may
 /// have left inside a flush (app/store/store_cut_back.h). Every chunk but the one holding row n - 1 must
 /// pass its checksum. That chunk, which the killed flush was rewriting, is read again without the check

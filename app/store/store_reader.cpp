@@ -304,23 +304,19 @@ SpacetimeData StoreReader::read_spacetime_rows(std::size_t first, std::size_t co
   const hsize_t start = std::min<hsize_t>(first, rows), n = std::min<hsize_t>(count, rows - start);
   SpacetimeData out;
   out.height_m = h5::read_vector<double>(f, m.name, layout::kSpacetimeHeight, static_cast<long long>(dims[1]));
-  auto read = [&](hid_t dataset, const char* path, hsize_t columns, std::vector<double>& values) {
+  auto read = [&](hid_t dataset, const char* path, hsize_t columns, int rank, std::vector<double>& values) {
     h5::require_numbers(dataset, m.name, path);
     values.assign(static_cast<std::size_t>(n * columns), 0.0);
-    if (n == 0) return;
-    const int rank = columns == 1 && path == std::string(layout::kSpacetimeTime) ? 1 : 2;
-    Handle file_space = check(H5Dget_space(dataset), "H5Dget_space");
-    const hsize_t offset[2] = {start, 0}, size[2] = {n, columns};
-    check(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, offset, nullptr, size, nullptr), "H5Sselect");
-    Handle mem_space = check(H5Screate_simple(rank, size, nullptr), "H5Screate_simple");
-    check(H5Dread(dataset, H5T_NATIVE_DOUBLE, mem_space.get(), file_space.get(), H5P_DEFAULT, values.data()),
-          m.where() + ": cannot read rows " + std::to_string(start) + "-" + std::to_string(start + n - 1) + " of " + path);
+    std::string error;
+    if (!h5::read_rows(dataset, H5T_NATIVE_DOUBLE, start, n, columns, rank, H5P_DEFAULT, values.data(), &error))
+      throw StoreError(m.where() + ": cannot read rows " + std::to_string(start) + "-" + std::to_string(start + n - 1) +
+                       " of " + path + (error.empty() ? "" : " (HDF5: " + error + ")"));
   };
-  read(t.get(), layout::kSpacetimeTime, 1, out.time_s);
-  read(vy.get(), layout::kSpacetimeVy, dims[1], out.vy_m_per_s);
+  read(t.get(), layout::kSpacetimeTime, 1, 1, out.time_s);
+  read(vy.get(), layout::kSpacetimeVy, dims[1], 2, out.vy_m_per_s);
   if (h5::exists(f, layout::kSpacetimePhi)) {
     Handle phi = h5::open_dataset(f, m.name, layout::kSpacetimePhi, 2, "a [time x height] array like vy");
-    read(phi.get(), layout::kSpacetimePhi, dims[1], out.phi);
+    read(phi.get(), layout::kSpacetimePhi, dims[1], 2, out.phi);
   }
   return out;
 }

@@ -1,10 +1,10 @@
 // RSS of a StoreWriter that writes many frames, spacetime columns and checkpoints: which part of a long
 // run's store grows (docs/hardening.md, "Where HDF5's share grows"). Not a test: run it by hand.
 //
-//   build/tests/app/silo_store_rss_bench FRAMES [FRAMES_ON CHECKPOINTS_ON SPACETIME_ON [FILE]]
+//   build/tests/app/silo_store_rss_bench STEPS [FRAMES_ON CHECKPOINTS_ON SPACETIME_ON [FILE]]
 //
 // Each step appends 4 spacetime columns of 120 bins, one 4000-particle frame and (every 8th step) a
-// checkpoint, as chosen by the 0/1 flags, and flushes; it prints "frames RSS_kB" every 1000 steps.
+// checkpoint, as chosen by the 0/1 flags, and flushes; it prints "step RSS_kB" every 1000 steps.
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
