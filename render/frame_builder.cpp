@@ -3,6 +3,7 @@
 #include "render/frame_builder.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <string>
 
@@ -273,20 +274,36 @@ bool front_segment(const FrontMark& f, double time_s, const SpacetimeView& v, do
   return clip_segment(t0, h0, t1, h1, v.t0_s, v.t1_s, v.h0_m, v.h1_m);
 }
 
-Layout build_frame(const FrameInput& in, int width_px, int height_px, DrawList* out) {
+Layout build_frame(const FrameInput& in, int width_px, int height_px, DrawList* out, FramePhases* phases) {
+  using Clock = std::chrono::steady_clock;
+  auto t = Clock::now();
+  // Adds the time since the last lap to *slot (when phases are wanted).
+  auto lap = [&](double FramePhases::*slot) {
+    if (!phases) return;
+    const auto now = Clock::now();
+    phases->*slot += std::chrono::duration<double, std::milli>(now - t).count();
+    t = now;
+  };
+  if (phases) phases->discs_ms = phases->panel_ms = phases->marks_ms = 0;
   const ColorMap& cmap = ColorMap::cool_warm();
   Layout L = compute_layout(in, width_px, height_px);
   const double fp = L.font_px;
   out->canvas.reset(width_px, height_px, kPageColor);
   out->clear_overlays();
   draw_silo(in, L.silo, cmap, &out->canvas);
+  lap(&FramePhases::discs_ms);
   annotate_silo(in, L, out);
+  lap(&FramePhases::marks_ms);
   annotate_bar(L.silo_bar, in.vy_min_m_per_s, in.vy_max_m_per_s, "particle v_y (m/s)", fp, cmap, out);
+  lap(&FramePhases::panel_ms);
   if (!L.spacetime.px.empty()) {
     draw_field(in.spacetime, L.spacetime, cmap, &out->canvas);
+    lap(&FramePhases::panel_ms);
     annotate_spacetime(in.spacetime, in.fronts, in.time_s, L, false, out);
+    lap(&FramePhases::marks_ms);
     annotate_bar(L.spacetime_bar, L.spacetime.vmin_m_per_s, L.spacetime.vmax_m_per_s, in.spacetime.quantity + " (m/s)", fp, cmap,
                  out);
+    lap(&FramePhases::panel_ms);
   }
   // Header: time and scene on the first line, wave measurements on the second.
   const double x = 0.6 * fp;
@@ -294,6 +311,7 @@ Layout build_frame(const FrameInput& in, int width_px, int height_px, DrawList* 
   if (!in.labels.title.empty()) first = in.labels.title + "     " + first;
   add_text(out, first, x, height_px - 0.5 * fp, fp, HAlign::Left, VAlign::Top, 0, kInk, true);
   add_text(out, speed_line(in.labels, in.fronts), x, height_px - 2.0 * fp, fp, HAlign::Left, VAlign::Top);
+  lap(&FramePhases::marks_ms);
   return L;
 }
 

@@ -9,9 +9,21 @@
 
 namespace silo::render {
 
+// Where one frame's time went, ms (FrameRenderer::render fills it).
+struct FramePhases {
+  double discs_ms = 0;    // background and particle discs (raster.h draw_silo)
+  double panel_ms = 0;    // spacetime field and colour-bar gradients
+  double marks_ms = 0;    // the lists of lines and text (annotations, ticks, labels)
+  double lines_ms = 0;    // lines into the canvas (cpu) or the GL render of lines and text (vtk)
+  double text_ms = 0;     // text into the canvas (cpu; 0 for vtk, where it is inside lines_ms)
+  double image_ms = 0;    // canvas to the top-down image (cpu) or read-back and composite (vtk)
+  double total_ms() const { return discs_ms + panel_ms + marks_ms + lines_ms + text_ms + image_ms; }
+};
+
 // Builds the movie frame: silo pseudoimage (left), live spacetime panel (right), bars, fronts, labels.
-// Reuses out's buffers; returns the layout used (for tests and picking).
-Layout build_frame(const FrameInput& in, int width_px, int height_px, DrawList* out);
+// Reuses out's buffers; returns the layout used (for tests and picking). If phases is given, its
+// discs, panel and marks times are set.
+Layout build_frame(const FrameInput& in, int width_px, int height_px, DrawList* out, FramePhases* phases = nullptr);
 
 // Builds the whole-run spacetime diagram: field, axes, colour bar, every front's fitted line, labels.
 Layout build_spacetime_image(const SpacetimeField& field, const std::vector<FrontMark>& fronts,

@@ -9,7 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev             # tests
   libeigen3-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev  # engine, scene files, CLI
   libhdf5-dev hdf5-tools                                 # the run store
-  libosmesa6-dev libvtk9-dev libpng-dev fonts-dejavu-core ffmpeg   # headless rendering and movies
+  libosmesa6-dev libvtk9-dev libpng-dev libfreetype-dev fonts-dejavu-core ffmpeg   # headless rendering and movies
   libimgui-dev libglfw3-dev xvfb xauth                   # the GUI and its test under a virtual display
   lammps openmpi-bin jq python3                          # the reference peer and the scripts of bench/
   python3-numpy python3-h5py                             # bench/lammps/record_spacetime.sh: LAMMPS spacetimes as HDF5

@@ -60,8 +60,6 @@ int main(int argc, char** argv) {
     }
   }
   silo::render::FrameRenderer renderer(w, h);
-  std::printf("GL_RENDERER: %s\nGL_VERSION: %s\n", renderer.context().gl_renderer().c_str(),
-              renderer.context().gl_version().c_str());
   silo::render::Mp4Writer movie;
   if (!out.empty()) {
     std::filesystem::create_directories(out);

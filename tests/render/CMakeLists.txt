@@ -9,6 +9,7 @@ add_executable(silo_render_tests
   test_raster.cpp
   test_gl_shim.cpp
   test_pixels.cpp
+  test_overlay_raster.cpp
   test_baselines.cpp
   test_sinks.cpp
   test_from_analysis.cpp

@@ -146,14 +146,57 @@ TEST(Pixels, SameSceneAndTimeGiveTheSameImage) {
   EXPECT_EQ(a.rgb, c.rgb);
 }
 
+namespace {
+
+// Share of pixels whose channels differ by more than 12 levels.
+double share_differing(const RgbImage& a, const RgbImage& b) {
+  long differ = 0;
+  for (std::size_t i = 0; i < a.rgb.size(); i += 3) {
+    int d = 0;
+    for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(a.rgb[i + c] - b.rgb[i + c]));
+    differ += d > 12 ? 1 : 0;
+  }
+  return static_cast<double>(differ) / (a.width * a.height);
+}
+
+// Marks: the pixels of labels, ticks, frames and front lines, i.e. those that differ from the canvas
+// under them (base, the frame without overlays) by more than 40 levels in a channel.
+std::vector<char> mark_mask(const RgbImage& img, const RgbImage& base) {
+  std::vector<char> m(static_cast<std::size_t>(img.width) * img.height);
+  for (std::size_t i = 0; i < m.size(); ++i)
+    for (int c = 0; c < 3; ++c) m[i] |= std::abs(img.rgb[3 * i + c] - base.rgb[3 * i + c]) > 40;
+  return m;
+}
+
+// Share of a's marks with a mark of b within r pixels (Chebyshev distance).
+double ink_matched_within(const RgbImage& a, const RgbImage& b, const RgbImage& base, int r) {
+  const auto ma = mark_mask(a, base), mb = mark_mask(b, base);
+  long ink = 0, matched = 0;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x) {
+      if (!ma[static_cast<std::size_t>(y) * a.width + x]) continue;
+      ++ink;
+      bool hit = false;
+      for (int dy = -r; dy <= r && !hit; ++dy)
+        for (int dx = -r; dx <= r && !hit; ++dx) {
+          const int xx = x + dx, yy = y + dy;
+          hit = xx >= 0 && yy >= 0 && xx < a.width && yy < a.height && mb[static_cast<std::size_t>(yy) * a.width + xx];
+        }
+      matched += hit;
+    }
+  return ink > 0 ? static_cast<double>(matched) / ink : 0.0;
+}
+
+}  // namespace
+
 TEST(Pixels, WindowPathShowsTheSameFrameAsTheHeadlessComposite) {
-  // A window (GUI) shows the canvas as a vtkImageActor; headless runs composite it on the CPU.
+  // A VTK window shows the canvas as a vtkImageActor; the VTK overlay composites it on the CPU.
   // Both must give the same picture: canvas pixels exactly, text edges within blending rounding.
   FrameInput in;
   demo::make_synthetic_scene(&in, 600, 2.0, 0.05);
   RgbImage headless, window;
   {
-    FrameRenderer r(480, 270);
+    FrameRenderer r(480, 270, Overlay::vtk);
     r.render(in, &headless);
   }
   OffscreenContext ctx(480, 270);
@@ -161,11 +204,32 @@ TEST(Pixels, WindowPathShowsTheSameFrameAsTheHeadlessComposite) {
   drawer.draw_frame(in, 480, 270);
   ctx.render();
   ctx.read(&window);
-  long differ = 0;
-  for (std::size_t i = 0; i < headless.rgb.size(); i += 3) {
-    int d = 0;
-    for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(headless.rgb[i + c] - window.rgb[i + c]));
-    differ += d > 12 ? 1 : 0;
-  }
-  EXPECT_LT(static_cast<double>(differ) / (480.0 * 270.0), 0.002) << differ << " pixels differ";
+  EXPECT_LT(share_differing(headless, window), 0.002);
+}
+
+TEST(Pixels, CpuOverlayPutsEveryMarkWhereVtkDoes) {
+  // The CPU overlay (line_raster, text_raster) against the VTK one it replaced: the canvas layers are
+  // the same, and every dark pixel of a label, tick, frame or front line lies within 2 px of one in
+  // the other image (the fonts' own placement rules differ by up to a pixel; antialiasing differs).
+  // Marks are found against the canvas alone (build_frame without overlays).
+  FrameInput in;
+  demo::make_synthetic_scene(&in, 600, 2.0, 0.05);
+  RgbImage cpu, vtk;
+  FrameRenderer(480, 270, Overlay::cpu).render(in, &cpu);
+  FrameRenderer(480, 270, Overlay::vtk).render(in, &vtk);
+  DrawList list;
+  build_frame(in, 480, 270, &list);
+  RgbImage base;
+  canvas_to_image(list.canvas, &base);
+  const double cpu_in_vtk = ink_matched_within(cpu, vtk, base, 2), vtk_in_cpu = ink_matched_within(vtk, cpu, base, 2);
+  EXPECT_GT(cpu_in_vtk, 0.99) << vtk_in_cpu;
+  EXPECT_GT(vtk_in_cpu, 0.98);
+  // Not a trivial match: shifted by 5 px on both axes, the marks no longer line up.
+  RgbImage shifted = cpu;
+  for (int y = 0; y < cpu.height; ++y)
+    for (int x = 0; x < cpu.width; ++x)
+      std::copy_n(cpu.at(std::max(0, x - 5), std::max(0, y - 5)), 3, shifted.at(x, y));
+  EXPECT_LT(ink_matched_within(shifted, vtk, base, 2), 0.7);
+  // Away from the marks the two are the same picture.
+  EXPECT_LT(share_differing(cpu, vtk), 0.06);
 }
