@@ -77,9 +77,14 @@ int render_command(const GlobalOptions& g, const std::string& file, const std::s
     const auto t = renderer->timings();
     std::printf("silo render: %zu frames from %s -> %s/ (median draw %.1f ms, PNG %.1f ms", frames.size(), file.c_str(),
                 out.path().c_str(), t.draw_ms, t.png_ms);
+    if (t.encoder_cpu_ms > 0) std::printf(", movie: pipe %.1f ms + ffmpeg CPU %.1f ms", t.mp4_ms, t.encoder_cpu_ms);
     if (viewers.vtk) std::printf("; frames.pvd + spacetime.vti, %.1f ms per VTP", 1e3 * viewers.vtk->frame_write_median_s());
     if (viewers.lammps_dump) std::printf("; frames.dump");
     std::printf(")\n");
+    // Where a frame's drawing goes (render::FramePhases), for docs/render.md's table.
+    std::printf("  draw per frame (medians, ms):");
+    for (const auto& [name, ms] : t.phases.named()) std::printf(" %s %.2f", name, ms);
+    std::printf("\n");
   }
   if (!renderer->error().empty()) {
     std::fprintf(stderr, "silo render: %s\n", renderer->error().c_str());

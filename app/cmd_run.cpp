@@ -374,6 +374,8 @@ int run_command(const GlobalOptions& g, const RunOptions& o) {
     rec.render_draw_median_s = t.draw_ms / 1e3;
     rec.render_encode_median_s = t.png_ms / 1e3;
     rec.render_movie_median_s = t.mp4_ms / 1e3;
+    for (const auto& [name, ms] : t.phases.named()) rec.render_phases_median_s.emplace_back(name, ms / 1e3);
+    rec.render_encoder_cpu_per_frame_s = t.encoder_cpu_ms / 1e3;
     if (!renderer->error().empty()) rec.warnings.push_back("render: " + renderer->error());
   }
   if (viewers.vtk) rec.vtk_frame_write_median_s = viewers.vtk->frame_write_median_s();

@@ -87,10 +87,13 @@ void write_summary(OutputDir& out, const RunRecord& r) {
                   {"preset", s.output.movie_preset},
                   {"comment", movie_comment(s)}};
   if (r.vtk_frame_write_median_s > 0) j["vtk"] = {{"frame_write_median_s", r.vtk_frame_write_median_s}};
-  if (r.render_draw_median_s > 0)
+  if (r.render_draw_median_s > 0) {
     j["render"] = {{"draw_median_s", r.render_draw_median_s},
                    {"png_encode_median_s", r.render_encode_median_s},
                    {"movie_write_median_s", r.render_movie_median_s}};
+    for (const auto& [name, s] : r.render_phases_median_s) j["render"]["draw_" + name + "_median_s"] = s;
+    if (r.render_encoder_cpu_per_frame_s > 0) j["render"]["movie_encoder_cpu_per_frame_s"] = r.render_encoder_cpu_per_frame_s;
+  }
   char hash[17];
   std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(r.state_hash));
   j["state_hash"] = hash;

@@ -29,6 +29,10 @@ struct RunRecord {
   int interrupt_signal = 0;
   bool interrupted_while_settling = false;  // the stop came before the outlet opened (nothing drained)
   double render_draw_median_s = 0, render_encode_median_s = 0, render_movie_median_s = 0;
+  // The drawing's parts (render::FramePhases: discs, panel, marks, lines, text, image), medians, s;
+  // and ffmpeg's CPU time per frame, s (0 = no movie).
+  std::vector<std::pair<std::string, double>> render_phases_median_s;
+  double render_encoder_cpu_per_frame_s = 0;
   double vtk_frame_write_median_s = 0;  // one vtk/frame_NNNNNN.vtp (and frames.pvd), s; 0 = none written
   std::uint64_t state_hash = 0;
   std::int64_t resumed_from_step = -1;

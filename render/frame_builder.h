@@ -1,6 +1,7 @@
 // Frame builders: FrameInput -> DrawList (canvas + lines + text), with no GL involved.
 // This is "what is drawn"; SceneDrawer (VTK) and a future GUI decide where it is drawn.
 #pragma once
+#include <utility>
 #include <vector>
 
 #include "render/draw_list.h"
@@ -18,6 +19,11 @@ struct FramePhases {
   double text_ms = 0;     // text into the canvas (cpu; 0 for vtk, where it is inside lines_ms)
   double image_ms = 0;    // canvas to the top-down image (cpu) or read-back and composite (vtk)
   double total_ms() const { return discs_ms + panel_ms + marks_ms + lines_ms + text_ms + image_ms; }
+  // The parts by name ("discs", "panel", "marks", "lines", "text", "image"), ms, for reports.
+  std::vector<std::pair<const char*, double>> named() const {
+    return {{"discs", discs_ms}, {"panel", panel_ms}, {"marks", marks_ms},
+            {"lines", lines_ms}, {"text", text_ms},   {"image", image_ms}};
+  }
 };
 
 // Builds the movie frame: silo pseudoimage (left), live spacetime panel (right), bars, fronts, labels.

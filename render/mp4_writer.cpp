@@ -3,6 +3,7 @@
 #include "render/close_on_exec.h"
 
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -67,6 +68,14 @@ std::string find_executable(const std::string& name) {
   return "";
 }
 
+namespace {
+double children_cpu_s() {
+  rusage u{};
+  getrusage(RUSAGE_CHILDREN, &u);
+  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+}  // namespace
+
 Mp4Writer::~Mp4Writer() {
   if (pipe_) close();
 }
@@ -126,8 +135,12 @@ bool Mp4Writer::write(const RgbImage& img) {
 
 bool Mp4Writer::close() {
   if (!pipe_) return error_.empty();
+  // ffmpeg's CPU time: what the children waited for so far grows by it when pclose reaps the shell
+  // (which has reaped ffmpeg). Another child reaped at the same moment would be counted too.
+  const double before = children_cpu_s();
   const int status = pclose(pipe_);
   pipe_ = nullptr;
+  encoder_cpu_s_ = children_cpu_s() - before;
   if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     error_ = "Mp4Writer: ffmpeg failed (status " + std::to_string(status) + "): " + tail_of(log_path_, 400);
     return false;

@@ -46,12 +46,15 @@ class Mp4Writer {
   bool is_open() const { return pipe_ != nullptr; }
   // Frames written so far.
   int frames() const { return frames_; }
+  // CPU time (user + system) ffmpeg used, s, known once close() has waited for it (0 before).
+  double encoder_cpu_s() const { return encoder_cpu_s_; }
   // Last error message (includes the tail of ffmpeg's log when it failed).
   const std::string& error() const { return error_; }
 
  private:
   FILE* pipe_ = nullptr;
   int width_ = 0, height_ = 0, frames_ = 0;
+  double encoder_cpu_s_ = 0;
   std::string path_, log_path_, error_;
 };
 

@@ -37,8 +37,12 @@ bool write_png(const std::string& path, const RgbImage& img, std::string* error,
   }
   png_init_io(png, fp);
   png_set_compression_level(png, opt.compression_level);
-  png_set_compression_strategy(png, 3);        // Z_RLE: fast, good on flat regions
-  png_set_filter(png, 0, PNG_FILTER_UP);       // one cheap filter instead of adaptive selection
+  // No filter and zlib's default strategy at level 1: on a 720p frame 6.9 ms and 180 kB, against
+  // 7.7 ms and 250 kB for the "up" filter with Z_RLE (measured on the default run's frames; the
+  // frames' flat runs and repeated rows are LZ77 matches at distance 3 and one row, which the
+  // default strategy finds and Z_RLE, distance 1 only, does not).
+  png_set_compression_strategy(png, 0);        // Z_DEFAULT_STRATEGY
+  png_set_filter(png, 0, PNG_FILTER_NONE);
   png_set_IHDR(png, info, img.width, img.height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);

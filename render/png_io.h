@@ -1,5 +1,5 @@
-// PNG files through libpng. Writing favours speed (zlib level 1, the "up" filter, RLE-friendly
-// strategy), and goes to "<path>.tmp" first, then renames, so a reader never sees half a file.
+// PNG files through libpng. Writing favours speed (zlib level 1, no filter, the default strategy: see
+// png_io.cpp for the measurement), and goes to "<path>.tmp" first, then renames, so a reader never sees half a file.
 #pragma once
 #include <string>
 

@@ -57,9 +57,11 @@ RunRenderSink::~RunRenderSink() {
 
 bool RunRenderSink::add_frame(FrameInput in) {
   if (opt_.zoom) in.zoom = opt_.zoom;
+  FramePhases ph;
+  renderer_->render(in, &image_, &ph);
+  phases_.push_back(ph);
+  draw_ms_.push_back(ph.total_ms());
   auto t0 = Clock::now();
-  renderer_->render(in, &image_);
-  draw_ms_.push_back(ms_since(t0));
   bool ok = true;
   if (png_) {
     t0 = Clock::now();
@@ -84,7 +86,10 @@ bool RunRenderSink::add_frame(FrameInput in) {
 bool RunRenderSink::finish(const SpacetimeField& field, const std::vector<FrontMark>& fronts,
                            const FrameLabels& labels) {
   bool ok = true;
-  if (mp4_ && !mp4_->close()) {
+  if (mp4_) movie_frames_ = mp4_->frames();
+  const bool closed = mp4_ && mp4_->close();
+  if (mp4_) encoder_cpu_s_ = mp4_->encoder_cpu_s();
+  if (mp4_ && !closed) {
     error_ += mp4_->error() + "\n";
     ok = false;
   } else if (mp4_) {
@@ -114,7 +119,21 @@ bool RunRenderSink::write_spacetime(const std::string& file_name, const Spacetim
 }
 
 RenderTimings RunRenderSink::timings() const {
-  return {static_cast<int>(draw_ms_.size()), median(draw_ms_), median(png_ms_), median(mp4_ms_)};
+  RenderTimings t;
+  t.frames = static_cast<int>(draw_ms_.size());
+  t.draw_ms = median(draw_ms_);
+  auto phase = [&](double FramePhases::*m) {
+    std::vector<double> v;
+    for (const FramePhases& p : phases_) v.push_back(p.*m);
+    return median(v);
+  };
+  for (double FramePhases::*m : {&FramePhases::discs_ms, &FramePhases::panel_ms, &FramePhases::marks_ms,
+                                 &FramePhases::lines_ms, &FramePhases::text_ms, &FramePhases::image_ms})
+    t.phases.*m = phase(m);
+  t.png_ms = median(png_ms_);
+  t.mp4_ms = median(mp4_ms_);
+  t.encoder_cpu_ms = movie_frames_ > 0 ? 1e3 * encoder_cpu_s_ / movie_frames_ : 0.0;
+  return t;
 }
 
 }  // namespace silo::render

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "render/frame_builder.h"
 #include "render/frame_input.h"
 #include "render/image.h"
 
@@ -37,9 +38,11 @@ struct RenderOptions {
 // Median timings per frame, ms.
 struct RenderTimings {
   int frames = 0;                    // frames drawn
-  double draw_ms = 0;                // build + GL render + composite
+  double draw_ms = 0;                // the whole drawing (FramePhases::total_ms)
+  FramePhases phases;                // its parts, each the median over the frames
   double png_ms = 0;                 // PNG encode + write
   double mp4_ms = 0;                 // pipe write to ffmpeg (blocks when ffmpeg lags)
+  double encoder_cpu_ms = 0;         // ffmpeg's CPU time per frame (mean; known once the movie is closed)
 };
 
 // Parses "x0,y0,x1,y1" (metres) into a window; false if malformed or empty.
@@ -73,6 +76,9 @@ class RunRenderSink {
   std::unique_ptr<Mp4Writer> mp4_;
   RgbImage image_;
   std::vector<double> draw_ms_, png_ms_, mp4_ms_;
+  std::vector<FramePhases> phases_;
+  double encoder_cpu_s_ = 0;
+  int movie_frames_ = 0;
   std::string error_;
   bool finished_ = false;
 };
