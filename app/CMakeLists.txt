@@ -56,6 +56,7 @@ add_library(silo_app STATIC
   run/consumer_thread.cpp
   run/drain_schedule.cpp
   run/in_situ_run.cpp
+  run/thread_tuner.cpp
   spacetime_history.cpp
   store_output.cpp
   run_consumer.cpp

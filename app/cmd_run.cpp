@@ -5,6 +5,7 @@
 // (and a data-only Frame every 0.05 s) to the ConsumerThread (app/run/consumer_thread.h), whose
 // bounded blocking channel feeds the tracker, the store and the renderer.
 #include <nlohmann/json.hpp>
+#include <omp.h>
 
 #include <algorithm>
 #include <chrono>
@@ -31,6 +32,7 @@
 #include "app/run/consumer_thread.h"
 #include "app/run/drain_schedule.h"
 #include "app/run/in_situ_run.h"
+#include "app/run/thread_tuner.h"
 #include "app/sinks.h"
 #include "app/store_output.h"
 #include "app/store/analysis_bridge.h"
@@ -326,8 +328,17 @@ int run_command(const GlobalOptions& g, const RunOptions& o) {
 
   std::int64_t last_progress_step = 0;
   auto last_progress = Clock::now();
+  // run.threads = 0 (all cores): the count is measured, all cores against one less (thread_tuner.h).
+  ThreadTuner tuner(scene.sim.threads > 0 ? 1 : omp_get_max_threads(), run.schedule().end_step - run.step());
+  const auto tuner_clock0 = Clock::now();
   run.after_chunk = [&](const InSituRun& r) {
     const auto now = Clock::now();
+    if (tuner.tuning()) {
+      const int before = tuner.threads();
+      const int n = tuner.after_chunk(r.step(), r.particle_steps(), std::chrono::duration<double>(now - tuner_clock0).count());
+      if (n != before) e.set_threads(n);
+      if (tuner.decided()) progress.message("simulation on " + tuner.report());
+    }
     const double since = std::chrono::duration<double>(now - last_progress).count();
     if (since <= 0.25) return;
     char extra[96];
@@ -369,6 +380,8 @@ int run_command(const GlobalOptions& g, const RunOptions& o) {
   rec.discharge = analysis::fit_discharge(consumer.exit_times_s(), 0.0);  // t = 0 is the opening
   rec.wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
   rec.state_hash = e.state_hash();
+  rec.sim_threads = scene.sim.threads > 0 ? scene.sim.threads : tuner.threads();
+  rec.threads_choice = scene.sim.threads > 0 ? "" : tuner.report();
   if (renderer) {
     const auto t = renderer->timings();
     rec.render_draw_median_s = t.draw_ms / 1e3;

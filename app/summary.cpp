@@ -58,6 +58,10 @@ void write_summary(OutputDir& out, const RunRecord& r) {
   j["simulated_time_s"] = r.simulated_s;
   j["wall_time_s"] = r.wall_s;
   j["drain_wall_time_s"] = r.drain_wall_s;
+  if (r.sim_threads > 0) {
+    j["threads"] = {{"simulation", r.sim_threads}};
+    if (!r.threads_choice.empty()) j["threads"]["chosen_by"] = r.threads_choice;
+  }
   j["particle_steps_per_s"] = r.drain_wall_s > 0 ? r.particle_steps / r.drain_wall_s : 0.0;
   j["particles_discharged"] = r.discharged;
   j["particles_left"] = r.particles_left;

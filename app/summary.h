@@ -33,7 +33,9 @@ struct RunRecord {
   // and ffmpeg's CPU time per frame, s (0 = no movie).
   std::vector<std::pair<std::string, double>> render_phases_median_s;
   double render_encoder_cpu_per_frame_s = 0;
-  double vtk_frame_write_median_s = 0;  // one vtk/frame_NNNNNN.vtp (and frames.pvd), s; 0 = none written
+  double vtk_frame_write_median_s = 0;
+  int sim_threads = 0;               // the simulation's threads at the end of the drain (0 = not recorded)
+  std::string threads_choice;        // how they were chosen (app/run/thread_tuner.h), "" = the scene's run.threads  // one vtk/frame_NNNNNN.vtp (and frames.pvd), s; 0 = none written
   std::uint64_t state_hash = 0;
   std::int64_t resumed_from_step = -1;
 };

@@ -158,6 +158,11 @@ void Engine::setup_geometry() {
   grid_.setup(0.0, cfg_.width_m, geom_.exit_y - cfg_.diameter_m, cfg_.height_m + cfg_.diameter_m, cutoff_);
 }
 
+void Engine::set_threads(int n) {
+  cfg_.threads = n > 0 ? n : omp_get_num_procs();  // explicit: omp_set_num_threads is sticky
+  omp_set_num_threads(cfg_.threads);
+}
+
 void Engine::set_gravity_g(double g) {
   cfg_.gravity_g = g;
   gravity_ = cfg_.gravity_m_per_s2();

@@ -57,6 +57,9 @@ class Engine {
   void open_outlet();                   // remove the plug at once
   void set_settle_damping(double per_s) { settle_damping_ = per_s; }  // temporary drag (0 = off)
   void set_gravity_g(double g);         // live change (GUI)
+  // Threads for the next steps (0 = all cores). Every bit of the result is the same for any count,
+  // so a run may change it between steps (app/run/thread_tuner.h does).
+  void set_threads(int n);
   void set_youngs_modulus(double E);    // live change (GUI)
   void reset_clock();                   // time and step back to zero (at the opening)
   void refresh_forces();                // recompute forces at the current state, histories untouched

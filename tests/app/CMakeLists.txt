@@ -131,6 +131,10 @@ if(TARGET silo_app)
   add_executable(test_app_thinned_record thinned_record_test.cpp)
   target_link_libraries(test_app_thinned_record PRIVATE silo_app GTest::gtest_main)
   gtest_discover_tests(test_app_thinned_record PROPERTIES LABELS app DISCOVERY_TIMEOUT 30)
+  # The simulation's thread count chosen by measurement (app/run/thread_tuner.h), on synthetic timings.
+  add_executable(test_app_thread_tuner thread_tuner_test.cpp)
+  target_link_libraries(test_app_thread_tuner PRIVATE silo_app GTest::gtest_main)
+  gtest_discover_tests(test_app_thread_tuner PROPERTIES LABELS app DISCOVERY_TIMEOUT 30)
   # The settle's ETA from the KE's decay (app/settle_eta.h) on synthetic KE records.
   add_executable(test_app_settle_eta settle_eta_test.cpp)
   target_link_libraries(test_app_settle_eta PRIVATE silo_app GTest::gtest_main)

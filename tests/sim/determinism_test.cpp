@@ -31,6 +31,27 @@ TEST(Determinism, SameHashWithOneAndTwoThreads) {
   EXPECT_EQ(run_small_silo(1, 20), run_small_silo(2, 20));
 }
 
+// The run's thread tuner (app/run/thread_tuner.h) changes the count between steps: 2, then 1, then
+// 2 again, and the end state is the fixed count's.
+TEST(Determinism, ChangingTheThreadCountMidRunLeavesTheResultUnchanged) {
+  SimConfig c = testing::small_silo_config();
+  c.threads = 2;
+  c.sort_every_rebuilds = 20;
+  c.count = 300;
+  c.settle_max_time_s = 0.15;
+  c.settle_extension = 0;
+  Engine e(c);
+  e.set_parallel_threshold(1);
+  settle(e);
+  open_and_reset(e);
+  e.step(1000);
+  e.set_threads(1);
+  e.step(1500);
+  e.set_threads(0);  // all cores
+  e.step(2500);
+  EXPECT_EQ(e.state_hash(), run_small_silo(2, 20));
+}
+
 // The golden value (as Box2D's determinism test pins one): the recorded end state of this run. A
 // change that must move it (a new contact law, another summation order) updates it and says why.
 TEST(Determinism, SmallSiloEndsInTheGoldenState) {
