@@ -3,6 +3,7 @@
 // PNG-encode times per frame. Options:
 //   --n N  --size WxH  --frames F  --out DIR (write PNGs and movie.mp4 there)  --zoom x0,y0,x1,y1
 //   --spacetime PATH (also write the whole-run spacetime image)
+//   --overlay cpu|vtk (lines and text on the CPU, the default, or by VTK in OSMesa, to compare)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
   int n = 30000, w = 1920, h = 1080, frames = 10;
   std::string out, spacetime;
   std::optional<silo::render::WindowM> zoom;
+  silo::render::Overlay overlay = silo::render::Overlay::cpu;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> const char* { return i + 1 < argc ? argv[++i] : ""; };
@@ -50,16 +52,17 @@ int main(int argc, char** argv) {
     else if (a == "--frames") frames = std::atoi(next());
     else if (a == "--out") out = next();
     else if (a == "--spacetime") spacetime = next();
+    else if (a == "--overlay") overlay = std::string(next()) == "vtk" ? silo::render::Overlay::vtk : silo::render::Overlay::cpu;
     else if (a == "--zoom") {
       silo::render::WindowM z;
       if (std::sscanf(next(), "%lf,%lf,%lf,%lf", &z.x0_m, &z.y0_m, &z.x1_m, &z.y1_m) == 4) zoom = z;
     } else {
       std::fprintf(stderr, "usage: %s [--n N] [--size WxH] [--frames F] [--out DIR] [--zoom x0,y0,x1,y1] "
-                           "[--spacetime PATH]\n", argv[0]);
+                           "[--spacetime PATH] [--overlay cpu|vtk]\n", argv[0]);
       return 2;
     }
   }
-  silo::render::FrameRenderer renderer(w, h);
+  silo::render::FrameRenderer renderer(w, h, overlay);
   silo::render::Mp4Writer movie;
   if (!out.empty()) {
     std::filesystem::create_directories(out);
@@ -94,7 +97,8 @@ int main(int argc, char** argv) {
     }
   }
   if (movie.is_open() && !movie.close()) std::fprintf(stderr, "%s\n", movie.error().c_str());
-  std::printf("particles %d, %dx%d, %d frames\n", n, w, h, frames);
+  std::printf("particles %d, %dx%d, %d frames, overlay %s\n", n, w, h, frames,
+              overlay == silo::render::Overlay::vtk ? "vtk" : "cpu");
   std::printf("median draw (build + render + read-back): %.1f ms\n", median(draw_ms));
   std::printf("median draw CPU time (all threads):        %.1f ms\n", median(draw_cpu_ms));
   std::printf("median build (CPU DrawList only):         %.1f ms\n", median(build_ms));
