@@ -100,9 +100,14 @@ bool Mp4Writer::open(const std::string& path, int width_px, int height_px, const
   path_ = path;
   log_path_ = path + ".log";
   std::ostringstream cmd;
+  // RGB in; swscale converts it to BT.601 limited-range 4:2:0, and the stream is tagged so (untagged,
+  // players may decode a 720p or larger movie as BT.709 and shift its colours). Converting here
+  // instead was measured: ffmpeg's CPU 15.0 -> 14.1 ms per 720p frame for 1.4 ms of conversion here.
   cmd << shell_quote(exe) << " -hide_banner -loglevel error -y -f rawvideo -pix_fmt rgb24 -s " << width_px << "x"
       << height_px << " -r " << opt.fps << " -i - -c:v libx264 -preset " << shell_quote(opt.preset) << " -crf "
-      << opt.crf << " -threads " << opt.threads << " -pix_fmt yuv420p -movflags +faststart ";
+      << opt.crf << " -threads " << opt.threads
+      << " -pix_fmt yuv420p -colorspace smpte170m -color_primaries smpte170m -color_trc smpte170m -color_range tv"
+      << " -movflags +faststart ";
   if (!opt.comment.empty()) cmd << "-metadata " << shell_quote("comment=" + opt.comment) << " ";
   cmd << shell_quote(path) << " 2> "
       << shell_quote(log_path_);

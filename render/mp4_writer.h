@@ -1,6 +1,7 @@
 // Mp4Writer: H.264 MP4 through an ffmpeg child process fed raw RGB frames on a pipe:
 //   ffmpeg -f rawvideo -pix_fmt rgb24 -s WxH -r FPS -i - -c:v libx264 -preset P -crf Q -pix_fmt yuv420p
-//          [-metadata comment=TEXT] out.mp4
+//          -colorspace smpte170m -color_primaries smpte170m -color_trc smpte170m -color_range tv
+//          [-metadata comment=TEXT] out.mp4      (BT.601, limited range: what swscale converts to)
 // (Debian's VTK has no vtkFFMPEGWriter, STACK.md finding 7.) close() waits for ffmpeg so the file is
 // complete and valid; the destructor closes too. ffmpeg's messages go to "<path>.log", kept on failure.
 #pragma once

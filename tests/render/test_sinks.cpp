@@ -75,6 +75,38 @@ TEST(Mp4, FfprobeSeesTenH264FramesOfTheRightSize) {
   EXPECT_EQ(probe, "h264,160,96,10\n");
 }
 
+TEST(Mp4, TheMovieDecodesToTheFrameColours) {
+  // Flat quadrants of the colour map's ends, its centre and the page colour, through x264 and back
+  // with ffmpeg's decoder (which reads the movie's BT.601 tags): each quadrant's centre within 6
+  // levels of what was drawn. (Decoded as BT.709, what a player may assume for an untagged HD movie,
+  // the red end (180, 4, 38) comes back as (194, 22, 36).)
+  const fs::path movie = out_dir("mp4_colours") / "movie.mp4";
+  const int w = 64, h = 48;
+  const std::uint8_t colours[4][3] = {{59, 76, 192}, {180, 4, 38}, {221, 221, 221}, {236, 226, 198}};
+  RgbImage img;
+  img.resize(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) std::copy_n(colours[(y >= h / 2) * 2 + (x >= w / 2)], 3, img.at(x, y));
+  Mp4Writer m;
+  ASSERT_TRUE(m.open(movie.string(), w, h, {})) << m.error();
+  for (int k = 0; k < 3; ++k) ASSERT_TRUE(m.write(img)) << m.error();
+  ASSERT_TRUE(m.close()) << m.error();
+  const fs::path raw = movie.parent_path() / "back.rgb";
+  ASSERT_EQ(std::system(("ffmpeg -loglevel error -y -i '" + movie.string() + "' -frames:v 1 -f rawvideo -pix_fmt rgb24 '" +
+                         raw.string() + "'").c_str()), 0);
+  ASSERT_EQ(fs::file_size(raw), static_cast<std::uintmax_t>(w * h * 3));
+  std::vector<unsigned char> back(w * h * 3);
+  FILE* f = std::fopen(raw.c_str(), "rb");
+  ASSERT_NE(f, nullptr);
+  ASSERT_EQ(std::fread(back.data(), 1, back.size(), f), back.size());
+  std::fclose(f);
+  for (int q = 0; q < 4; ++q) {
+    const int x = (q % 2) * w / 2 + w / 4, y = (q / 2) * h / 2 + h / 4;
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(back[(static_cast<std::size_t>(y) * w + x) * 3 + c], colours[q][c], 6) << "quadrant " << q << " channel " << c;
+  }
+}
+
 TEST(Mp4, MissingFfmpegAndOddSizesAreReportedClearly) {
   Mp4Writer w;
   Mp4Options opt;
