@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <string>
 
 #include "render/line_raster.h"
 #include "render/text_raster.h"
@@ -34,6 +35,13 @@ Box ink_box(const Canvas& c) {
       b.y1 = std::max(b.y1, j + 1);
     }
   return b;
+}
+
+// A label at (x, y) with the given size, alignment and angle, as the frame builder makes them.
+TextItem label(const std::string& text, double x, double y, double size_px, HAlign h, VAlign v, double angle_deg = 0) {
+  DrawList d;
+  add_text(&d, text, x, y, size_px, h, v, angle_deg);
+  return d.texts.back();
 }
 
 }  // namespace
@@ -94,14 +102,7 @@ TEST(TextRaster, AlignmentPutsTheInkBoxAtTheAnchor) {
     for (VAlign v : vs) {
       Canvas c;
       c.reset(200, 100, kWhite);
-      TextItem t;
-      t.text = "Height 1.0 (m)";
-      t.x = 100;
-      t.y = 50;
-      t.size_px = 16;
-      t.halign = h;
-      t.valign = v;
-      tr.draw(t, &c);
+      tr.draw(label("Height 1.0 (m)", 100, 50, 16, h, v), &c);
       const Box b = ink_box(c);
       ASSERT_GT(b.w(), 60) << "the string is drawn";
       EXPECT_GT(b.h(), 10);
@@ -117,14 +118,7 @@ TEST(TextRaster, RotatedTextRunsUpwardAroundItsAnchor) {
   TextRasterizer tr;
   Canvas c;
   c.reset(100, 200, kWhite);
-  TextItem t;
-  t.text = "mean v_y (m/s)";
-  t.x = 50;
-  t.y = 100;
-  t.size_px = 14;
-  t.halign = HAlign::Center;
-  t.valign = VAlign::Center;
-  t.angle_deg = 90;
+  TextItem t = label("mean v_y (m/s)", 50, 100, 14, HAlign::Center, VAlign::Center, 90);
   tr.draw(t, &c);
   const Box b = ink_box(c);
   EXPECT_GT(b.h(), 3 * b.w()) << "a vertical label";
@@ -146,12 +140,7 @@ TEST(TextRaster, ColourBackgroundAndCacheReuse) {
   TextRasterizer tr;
   Canvas c;
   c.reset(120, 40, Rgb8{0, 0, 200});
-  TextItem t;
-  t.text = "#3 85 ± 6 m/s";
-  t.x = 4;
-  t.y = 20;
-  t.size_px = 12;
-  t.valign = VAlign::Center;
+  TextItem t = label("#3 85 ± 6 m/s", 4, 20, 12, HAlign::Left, VAlign::Center);
   t.color = kRed;
   t.background = true;
   tr.draw(t, &c);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <memory>
 
 #include "sim/checkpoint_io.h"
 #include "sim_test_helpers.h"
@@ -10,17 +11,24 @@
 namespace silo::sim {
 namespace {
 
-std::uint64_t run_small_silo(int threads, int sort_every) {
+// The small silo of these tests, settled and opened, threads on even for its size.
+std::unique_ptr<Engine> opened_small_silo(int threads, int sort_every) {
   SimConfig c = testing::small_silo_config();
   c.threads = threads;
   c.sort_every_rebuilds = sort_every;
   c.count = 300;
   c.settle_max_time_s = 0.15;
   c.settle_extension = 0;  // the cap ends this short settle (the golden hash pins it so)
-  Engine e(c);
-  e.set_parallel_threshold(1);  // threads on even for this small scene
-  settle(e);
-  open_and_reset(e);
+  auto e = std::make_unique<Engine>(c);
+  e->set_parallel_threshold(1);
+  settle(*e);
+  open_and_reset(*e);
+  return e;
+}
+
+std::uint64_t run_small_silo(int threads, int sort_every) {
+  const auto owned = opened_small_silo(threads, sort_every);
+  Engine& e = *owned;
   e.step(5000);  // 0.5 s of flow: rebuilds, re-sorts and particles leaving
   EXPECT_GT(e.neighbours().builds, 5);
   EXPECT_GT(e.exits().size(), 0u);
@@ -34,16 +42,8 @@ TEST(Determinism, SameHashWithOneAndTwoThreads) {
 // The run's thread tuner (app/run/thread_tuner.h) changes the count between steps: 2, then 1, then
 // 2 again, and the end state is the fixed count's.
 TEST(Determinism, ChangingTheThreadCountMidRunLeavesTheResultUnchanged) {
-  SimConfig c = testing::small_silo_config();
-  c.threads = 2;
-  c.sort_every_rebuilds = 20;
-  c.count = 300;
-  c.settle_max_time_s = 0.15;
-  c.settle_extension = 0;
-  Engine e(c);
-  e.set_parallel_threshold(1);
-  settle(e);
-  open_and_reset(e);
+  const auto owned = opened_small_silo(2, 20);
+  Engine& e = *owned;
   e.step(1000);
   e.set_threads(1);
   e.step(1500);
