@@ -3,6 +3,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel RenderingCore RenderingOpenGL2 RenderingFreeType InteractionStyle
   ChartsCore RenderingContext2D RenderingContextOpenGL2)
 find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)  # png_encode.cpp: adler32, crc32
 find_package(Freetype REQUIRED)  # frame labels drawn on the CPU (text_raster.cpp)
 # libOSMesa only: never OpenGL::GL / libGL / libOpenGL (glvnd) ahead of it (STACK.md finding 2).
 find_library(SILO_OSMESA_LIBRARY NAMES OSMesa REQUIRED)
@@ -22,6 +23,7 @@ add_library(silo_render STATIC
   scene_drawer.cpp
   frame_renderer.cpp
   png_io.cpp
+  png_encode.cpp
   mp4_writer.cpp
   close_on_exec.cpp
   run_sink.cpp
@@ -35,7 +37,7 @@ target_link_libraries(silo_render PUBLIC
   ${SILO_OSMESA_LIBRARY}
   VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType
   VTK::InteractionStyle VTK::ChartsCore VTK::RenderingContext2D VTK::RenderingContextOpenGL2
-  PNG::PNG Freetype::Freetype ${CMAKE_DL_LIBS} Threads::Threads)
+  PNG::PNG ZLIB::ZLIB Freetype::Freetype ${CMAKE_DL_LIBS} Threads::Threads)
 # The shim's interposed symbols must be visible to libGLEW / VTK from the executable.
 target_link_options(silo_render INTERFACE
   "LINKER:--export-dynamic-symbol=glXGetProcAddressARB"

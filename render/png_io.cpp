@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <vector>
 
+#include "render/png_encode.h"
+
 namespace silo::render {
 namespace {
 
@@ -25,6 +27,24 @@ bool write_png(const std::string& path, const RgbImage& img, std::string* error,
   if (!fp) {
     set_error(error, "write_png: cannot open " + tmp);
     return false;
+  }
+  if (opt.encoder == PngEncoder::frames) {
+    std::vector<std::uint8_t> bytes;
+    encode_png_rgb(img, &bytes);
+    const bool wrote = std::fwrite(bytes.data(), 1, bytes.size(), fp) == bytes.size();
+    if (std::fclose(fp) != 0 || !wrote) {
+      std::remove(tmp.c_str());
+      set_error(error, "write_png: cannot write " + tmp + " (disk full?)");
+      return false;
+    }
+    std::error_code ec;
+    std::filesystem::rename(tmp, path, ec);
+    if (ec) {
+      std::remove(tmp.c_str());
+      set_error(error, "write_png: rename to " + path + " failed: " + ec.message());
+      return false;
+    }
+    return true;
   }
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;

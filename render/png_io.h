@@ -1,5 +1,5 @@
-// PNG files through libpng. Writing favours speed (zlib level 1, no filter, the default strategy: see
-// png_io.cpp for the measurement), and goes to "<path>.tmp" first, then renames, so a reader never sees half a file.
+// PNG files. Writing uses the frames' own encoder (png_encode.h) or libpng (zlib level 1, no filter,
+// the default strategy: see png_io.cpp for the measurement), and goes to "<path>.tmp" first, then renames, so a reader never sees half a file.
 #pragma once
 #include <string>
 
@@ -7,9 +7,13 @@
 
 namespace silo::render {
 
+// Which encoder writes: the frames' own (render/png_encode.h, ~3x faster on frames) or libpng.
+enum class PngEncoder { frames, libpng };
+
 // PNG encoding settings.
 struct PngOptions {
-  int compression_level = 1;  // zlib level 0..9 (1 = fast)
+  PngEncoder encoder = PngEncoder::frames;
+  int compression_level = 1;  // libpng's zlib level 0..9 (1 = fast)
 };
 
 // Writes img to path atomically (tmp + rename). Returns false and sets *error on failure.

@@ -10,6 +10,7 @@ add_executable(silo_render_tests
   test_gl_shim.cpp
   test_pixels.cpp
   test_overlay_raster.cpp
+  test_png_encode.cpp
   test_baselines.cpp
   test_sinks.cpp
   test_from_analysis.cpp
