@@ -15,6 +15,23 @@ void set_error(std::string* e, const std::string& msg) {
   if (e) *e = msg;
 }
 
+// Closes fp (the written tmp file) and renames it to path; on any failure removes tmp and says why.
+bool close_and_commit(FILE* fp, bool wrote, const std::string& tmp, const std::string& path, std::string* error) {
+  if (std::fclose(fp) != 0 || !wrote) {
+    std::remove(tmp.c_str());
+    set_error(error, "write_png: cannot write " + tmp + " (disk full?)");
+    return false;
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    set_error(error, "write_png: rename to " + path + " failed: " + ec.message());
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 bool write_png(const std::string& path, const RgbImage& img, std::string* error, const PngOptions& opt) {
@@ -31,20 +48,7 @@ bool write_png(const std::string& path, const RgbImage& img, std::string* error,
   if (opt.encoder == PngEncoder::frames) {
     std::vector<std::uint8_t> bytes;
     encode_png_rgb(img, &bytes);
-    const bool wrote = std::fwrite(bytes.data(), 1, bytes.size(), fp) == bytes.size();
-    if (std::fclose(fp) != 0 || !wrote) {
-      std::remove(tmp.c_str());
-      set_error(error, "write_png: cannot write " + tmp + " (disk full?)");
-      return false;
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) {
-      std::remove(tmp.c_str());
-      set_error(error, "write_png: rename to " + path + " failed: " + ec.message());
-      return false;
-    }
-    return true;
+    return close_and_commit(fp, std::fwrite(bytes.data(), 1, bytes.size(), fp) == bytes.size(), tmp, path, error);
   }
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
@@ -69,18 +73,7 @@ bool write_png(const std::string& path, const RgbImage& img, std::string* error,
   for (int y = 0; y < img.height; ++y) png_write_row(png, const_cast<png_bytep>(img.at(0, y)));
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
-  if (std::fclose(fp) != 0) {
-    std::remove(tmp.c_str());
-    set_error(error, "write_png: close failed for " + tmp);
-    return false;
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    set_error(error, "write_png: rename to " + path + " failed: " + ec.message());
-    return false;
-  }
-  return true;
+  return close_and_commit(fp, true, tmp, path, error);
 }
 
 bool read_png(const std::string& path, RgbImage* img, std::string* error) {

@@ -60,7 +60,6 @@ bool RunRenderSink::add_frame(FrameInput in) {
   FramePhases ph;
   renderer_->render(in, &image_, &ph);
   phases_.push_back(ph);
-  draw_ms_.push_back(ph.total_ms());
   auto t0 = Clock::now();
   bool ok = true;
   if (png_) {
@@ -120,8 +119,10 @@ bool RunRenderSink::write_spacetime(const std::string& file_name, const Spacetim
 
 RenderTimings RunRenderSink::timings() const {
   RenderTimings t;
-  t.frames = static_cast<int>(draw_ms_.size());
-  t.draw_ms = median(draw_ms_);
+  std::vector<double> draw;
+  for (const FramePhases& p : phases_) draw.push_back(p.total_ms());
+  t.frames = static_cast<int>(phases_.size());
+  t.draw_ms = median(draw);
   auto phase = [&](double FramePhases::*m) {
     std::vector<double> v;
     for (const FramePhases& p : phases_) v.push_back(p.*m);

@@ -75,7 +75,7 @@ class RunRenderSink {
   std::unique_ptr<PngWriter> png_;
   std::unique_ptr<Mp4Writer> mp4_;
   RgbImage image_;
-  std::vector<double> draw_ms_, png_ms_, mp4_ms_;
+  std::vector<double> png_ms_, mp4_ms_;
   std::vector<FramePhases> phases_;
   double encoder_cpu_s_ = 0;
   int movie_frames_ = 0;

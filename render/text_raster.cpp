@@ -13,15 +13,9 @@
 namespace silo::render {
 namespace {
 
-const char* const kRegularCandidates[] = {"/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"};
-const char* const kBoldCandidates[] = {"/usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf"};
-
-template <std::size_t N>
-std::string first_existing(const char* const (&paths)[N]) {
-  for (const char* p : paths)
-    if (std::filesystem::exists(p)) return p;
-  return "";
-}
+// The fonts (DejaVu Sans regular and bold, Debian's fonts-dejavu-core).
+const char* const kFontFiles[2] = {"/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
+                                   "/usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf"};
 
 // One rendered glyph: coverage rows top to bottom, the bitmap's offset from the pen on the baseline
 // (left, top: up from the baseline), and the advance in whole pixels.
@@ -62,9 +56,6 @@ inline void blend(Canvas* c, int i, int j, Rgb8 ink, unsigned a) {
 }
 
 }  // namespace
-
-std::string regular_font_path() { return first_existing(kRegularCandidates); }
-std::string bold_font_path() { return first_existing(kBoldCandidates); }
 
 std::vector<char32_t> decode_utf8(const std::string& s) {
   std::vector<char32_t> out;
@@ -152,17 +143,11 @@ struct TextRasterizer::Impl {
     if (!any) b = {0, 0, pen, 0};
     return b;
   }
-
-  int advance_sum(const std::vector<char32_t>& cps, bool bold, int size) {
-    int w = 0;
-    for (char32_t cp : cps) w += glyph(bold, size, cp).advance;
-    return w;
-  }
 };
 
 TextRasterizer::TextRasterizer() : impl_(std::make_unique<Impl>()) {
-  const std::string paths[2] = {regular_font_path(), bold_font_path()};
-  if (paths[0].empty() || paths[1].empty())
+  const std::string paths[2] = {kFontFiles[0], kFontFiles[1]};
+  if (!std::filesystem::exists(paths[0]) || !std::filesystem::exists(paths[1]))
     throw std::runtime_error("no font for frame labels: DejaVu Sans not found under /usr/share/fonts/truetype/dejavu "
                              "(apt-get install fonts-dejavu-core)");
   if (FT_Init_FreeType(&impl_->lib) != 0) throw std::runtime_error("FreeType: cannot initialise the library");
@@ -184,15 +169,6 @@ std::size_t TextRasterizer::cached_glyphs() const { return impl_->glyphs.size();
 namespace {
 int font_size_px(double size_px) { return std::max(6, static_cast<int>(std::lround(size_px))); }
 }  // namespace
-
-void TextRasterizer::measure(const std::string& text, double size_px, bool bold, double* width_px,
-                             double* ascender_px, double* descender_px) {
-  const int size = font_size_px(size_px);
-  const FaceMetrics& m = impl_->line_metrics(bold, size);
-  *width_px = impl_->advance_sum(decode_utf8(text), bold, size);
-  *ascender_px = m.ascender;
-  *descender_px = m.descender;
-}
 
 void TextRasterizer::draw(const TextItem& t, Canvas* canvas) {
   if (t.text.empty() || canvas->width <= 0 || canvas->height <= 0) return;

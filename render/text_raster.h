@@ -2,10 +2,10 @@
 // character) is rendered once to an 8-bit coverage bitmap and blended into every later frame, so a
 // frame's ~100 labels cost a few hundred small blits, not a texture upload per label.
 //
-// Placement (TextItem's anchor and alignment) uses the face's line metrics, not the ink of the string:
-// Bottom puts the descender line at the anchor, Top the ascender line, Center their midpoint; Left,
-// Center and Right use the sum of the advances. So a label whose digits change does not move. Angles
-// are multiples of 90 degrees (the frames use 0 and 90; others are rounded to the nearest).
+// Placement (TextItem's anchor and alignment) uses the string's ink box, as VTK's text actors did (so
+// the frames kept their look): Bottom puts the lowest inked row at the anchor, Top the highest,
+// Center their midpoint; Left, Center and Right the same across. Angles are multiples of 90 degrees
+// (the frames use 0 and 90; others are rounded to the nearest).
 // Colour: out = bg + (ink - bg) * coverage / 255 in 8-bit sRGB values. The optional background is a
 // white box at 70 % opacity around the line box, padded by 0.15 of the font size.
 #pragma once
@@ -17,10 +17,6 @@
 #include "render/draw_list.h"
 
 namespace silo::render {
-
-// The font files used (DejaVu Sans regular and bold, Debian's fonts-dejavu-core), or "" if none is found.
-std::string regular_font_path();
-std::string bold_font_path();
 
 class TextRasterizer {
  public:
@@ -34,9 +30,6 @@ class TextRasterizer {
   void draw(const TextItem& t, Canvas* canvas);
   // Draws every item, in order.
   void draw(const std::vector<TextItem>& items, Canvas* canvas);
-  // Width of the string's advances and the face's ascender/descender at size_px (descender < 0), px.
-  void measure(const std::string& text, double size_px, bool bold, double* width_px, double* ascender_px,
-               double* descender_px);
   // Glyphs rendered so far (the cache's size; a test checks that frames reuse them).
   std::size_t cached_glyphs() const;
 
