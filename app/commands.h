@@ -58,6 +58,8 @@ struct SweepOptions {
   std::vector<std::string> merge;      // --merge DIR...: assemble the tables of shards run anywhere
   int jobs = 1;                        // --jobs J: J shards at once on this machine, then merged
   int threads = 0;                     // --threads N: simulation threads per run (0 = the scene's; cores / J with --jobs)
+  std::vector<std::string> only;       // --only AXIS=V[,V...]: run only this sub-grid now (the rest stays to run later)
+  int replicas = 0;                    // --replicas R: run only the first R replicas of each point now (0 = the file's)
 };
 
 int run_command(const GlobalOptions& g, const RunOptions& o);

@@ -117,6 +117,10 @@ int main(int argc, char** argv) {
       ->check(kPositive);
   sweep_cmd->add_option("--threads", sweep.threads, "simulation threads per run (default: the scene's; cores / J with --jobs J)")
       ->check(kNonNegative);
+  sweep_cmd->add_option("--only", sweep.only, "run only the points whose AXIS is one of the values (AXIS=V[,V...], repeatable); the table keeps every finished run")
+      ->type_name("AXIS=V,...");
+  sweep_cmd->add_option("--replicas", sweep.replicas, "run only the first R replicas of each point now (default: the file's count)")
+      ->check(kPositive);
   sweep_cmd->add_flag("-q,--quiet", g.quiet, "no progress output");
 
   RunOptions show;

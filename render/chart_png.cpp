@@ -82,7 +82,8 @@ bool write_chart_png(const std::string& path, const ChartSpec& spec, std::string
       if (x.empty()) continue;
       ++drawn;
       tables.push_back(make_table(x, y));
-      vtkPlot* p = chart->AddPlot(s.line ? vtkChart::LINE : vtkChart::POINTS);
+      // A line needs two points (VTK logs an error for one): a lone point is drawn as a marker.
+      vtkPlot* p = chart->AddPlot(s.line && x.size() >= 2 ? vtkChart::LINE : vtkChart::POINTS);
       p->SetInputData(tables.back(), 0, 1);
       p->SetColor(s.color.r, s.color.g, s.color.b, 255);
       p->SetWidth(s.line_width);

@@ -124,6 +124,8 @@ int sweep_jobs(const GlobalOptions& g, const SweepOptions& o, const fs::path& ou
   for (int k = 1; k <= jobs; ++k) {
     std::vector<std::string> args = {"silo", "sweep", o.file, "--out", out.string(), "--shard",
                                      std::to_string(k) + "/" + std::to_string(jobs), "--threads", std::to_string(threads)};
+    for (const std::string& f : o.only) args.insert(args.end(), {"--only", f});
+    if (o.replicas > 0) args.insert(args.end(), {"--replicas", std::to_string(o.replicas)});
     if (g.quiet) args.push_back("--quiet");
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
@@ -231,14 +233,27 @@ int sweep_command(const GlobalOptions& g, const SweepOptions& o) {
     return j;
   };
 
+  // --only and --replicas choose what runs now; the table keeps every run of the share finished before.
+  int runs_left = 0;  // runs of the share neither finished nor chosen now: they stay for a later call
+  auto replica_dir = [&](const SweepPoint& p, int k) { return out / "points" / p.label / ("replica_" + std::to_string(k)); };
+  auto finished = [&](const nlohmann::json& s) { return s.is_object() && s.value("status", "") == "completed"; };
+  auto chosen_now = [&](const SweepPoint& p, int k) { return point_selected(spec, p, o.only) && (o.replicas <= 0 || k < o.replicas); };
+  int runs_to_do = 0;  // chosen now and not finished: what the progress and the ETA count
+  for (const SweepPoint& p : mine)
+    for (int k = 0; k < spec.replicas; ++k)
+      if (chosen_now(p, k) && !finished(read_summary(replica_dir(p, k) / "summary.json"))) ++runs_to_do;
   pipeline::install_stop_handlers();
   for (const SweepPoint& p : mine) {
     std::vector<nlohmann::json> point_rows;
     for (int k = 0; k < spec.replicas && !interrupted; ++k) {
-      const fs::path dir = out / "points" / p.label / ("replica_" + std::to_string(k));
+      const fs::path dir = replica_dir(p, k);
       const std::uint64_t seed = seed0 + static_cast<std::uint64_t>(k);
       nlohmann::json s = read_summary(dir / "summary.json");
-      const bool done = s.is_object() && s.value("status", "") == "completed";
+      const bool done = finished(s);
+      if (!done && !chosen_now(p, k)) {
+        ++runs_left;
+        continue;
+      }
       if (!done) {
         RunOptions r;
         r.scene = spec.scene;
@@ -250,8 +265,8 @@ int sweep_command(const GlobalOptions& g, const SweepOptions& o) {
         r.out = dir.string();
         r.no_render = !spec.render;
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-        const int left = runs_total - runs_done;
-        say("sweep: run " + std::to_string(runs_done + 1) + "/" + std::to_string(runs_total) + " " + p.label + " replica " +
+        const int left = runs_to_do - runs_fresh;
+        say("sweep: run " + std::to_string(runs_fresh + 1) + "/" + std::to_string(runs_to_do) + " " + p.label + " replica " +
             std::to_string(k) + (runs_fresh > 0 ? ", ETA " + format_duration(fresh_wall / runs_fresh * left) : "") + " (" +
             format_duration(elapsed) + " so far)");
         GlobalOptions quiet = g;
@@ -277,20 +292,23 @@ int sweep_command(const GlobalOptions& g, const SweepOptions& o) {
       point_rows.push_back(row);
       rows.push_back(row);
     }
-    points.push_back({{"point", p.index}, {"label", p.label}, {"axes", point_rows.empty() ? nlohmann::json(nullptr) : point_rows[0]["axes"]},
-                      {"means", point_means(point_rows)}});
+    if (!point_rows.empty())
+      points.push_back({{"point", p.index}, {"label", p.label}, {"axes", point_rows[0]["axes"]}, {"means", point_means(point_rows)}});
     write_tables(interrupted ? "interrupted" : "running");
     if (interrupted) break;
   }
   pipeline::uninstall_stop_handlers();
-  const std::string status = interrupted ? "interrupted" : (failed ? "completed with failures" : "completed");
+  const std::string status = interrupted ? "interrupted"
+                             : failed    ? "completed with failures"
+                             : runs_left ? "partial"
+                                         : "completed";
   const nlohmann::json table = write_tables(status);
   // A shard's table is a share of the grid: its figures come with --merge.
   if (shard_n == 1) figures_and_report(g, table, out);
   if (!g.quiet)
-    std::printf("silo sweep %s: %d of %d runs in this %s (%d run now, %d failed), %s -> %s/%s.json, .csv\n",
+    std::printf("silo sweep %s: %d of %d runs in this %s (%d run now, %d failed, %d left for later), %s -> %s/%s.json, .csv\n",
                 spec.name.c_str(), runs_done, runs_total, shard_n > 1 ? "shard" : "sweep", runs_fresh, failed,
-                status.c_str(), out.string().c_str(), stem.c_str());
+                runs_left, status.c_str(), out.string().c_str(), stem.c_str());
   if (interrupted) return exit_code_for_stop(pipeline::stop_signal());
   if (mpi_launch && mpi_rank == 0) {
     // Rank 0 merges the ranks' tables into sweep.json and draws the figures.

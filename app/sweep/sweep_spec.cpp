@@ -3,7 +3,9 @@
 #include <toml++/toml.h>
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 
@@ -145,6 +147,47 @@ std::vector<SweepPoint> shard_points(const std::vector<SweepPoint>& points, int 
   for (const SweepPoint& p : points)
     if (p.index % n == i - 1) out.push_back(p);
   return out;
+}
+
+bool point_selected(const SweepSpec& spec, const SweepPoint& point, const std::vector<std::string>& only) {
+  for (const std::string& filter : only) {
+    const std::size_t eq = filter.find('=');
+    const std::string key = filter.substr(0, eq);
+    const SweepAxis* axis = nullptr;
+    for (const SweepAxis& a : spec.axes)
+      if (a.key == key) axis = &a;
+    if (eq == std::string::npos || eq + 1 >= filter.size() || !axis) {
+      std::string keys;
+      for (const SweepAxis& a : spec.axes) keys += (keys.empty() ? "" : ", ") + a.key;
+      throw std::runtime_error("--only " + filter + ": give AXIS=V[,V...] with AXIS one of the sweep's axes (" + keys + ")");
+    }
+    auto same = [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); };
+    double value = 0;
+    for (const auto& [k, v] : point.values)
+      if (k == key) value = v;
+    bool any = false;
+    std::size_t from = eq + 1;
+    while (from <= filter.size()) {
+      const std::size_t comma = std::min(filter.find(',', from), filter.size());
+      const std::string text = filter.substr(from, comma - from);
+      char* end = nullptr;
+      const double v = std::strtod(text.c_str(), &end);
+      bool on_axis = !text.empty() && end && *end == '\0';
+      if (on_axis) {
+        on_axis = false;
+        for (double a : axis->values) on_axis = on_axis || same(a, v);
+      }
+      if (!on_axis) {
+        std::string values;
+        for (double a : axis->values) values += (values.empty() ? "" : ", ") + number_text(a);
+        throw std::runtime_error("--only " + filter + ": '" + text + "' is not a value of axis " + key + " (" + values + ")");
+      }
+      any = any || same(v, value);
+      from = comma + 1;
+    }
+    if (!any) return false;
+  }
+  return true;
 }
 
 }  // namespace silo::app

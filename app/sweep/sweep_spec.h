@@ -52,5 +52,9 @@ SweepSpec read_sweep(const std::string& path);
 std::vector<SweepPoint> sweep_points(const SweepSpec& spec);
 // The share of shard i of n (1 ≤ i ≤ n): the points whose index ≡ i − 1 (mod n).
 std::vector<SweepPoint> shard_points(const std::vector<SweepPoint>& points, int i, int n);
+// Whether a point lies in the sub-grid of `only` filters ("KEY=V1,V2,...": the point's value on axis
+// KEY is one of the V; several filters must all hold). A KEY that is not an axis, or a V that is not
+// one of its values (relative tolerance 1e-9), is a std::runtime_error that lists what the grid has.
+bool point_selected(const SweepSpec& spec, const SweepPoint& point, const std::vector<std::string>& only);
 
 }  // namespace silo::app

@@ -181,6 +181,46 @@ TEST(SweepCli, TableResumeAndShards) {
   EXPECT_EQ(read_json(dir + "/half-out/sweep.json")["status"], "incomplete");
 }
 
+// --only and --replicas run a sub-grid now and leave the rest for later: the table keeps every run
+// finished before (status "partial" until the whole grid is), and the last call runs only what is left.
+TEST(SweepCli, OnlyAndReplicasRunASubGridAndKeepWhatIsFinished) {
+  const std::string dir = fresh_dir("sweep-only");
+  const std::string f = write_file(dir, "tiny_sweep.toml", "[sweep]\nname = \"tiny\"\nscene = \"" + tiny() +
+                                                               "\"\nreplicas = 2\ndrain_time_s = 1.0\n[[axis]]\nkey = \"G\"\nvalues = [1, 2]\n");
+  const std::string out = dir + "/out";
+  const Result first = run_silo("sweep " + f + " --out " + out + " --only G=2 --replicas 1");
+  ASSERT_EQ(first.code, 0) << first.output;
+  EXPECT_NE(first.output.find("run 1/1 G=2 replica 0"), std::string::npos) << first.output;
+  EXPECT_NE(first.output.find("3 left for later"), std::string::npos) << first.output;
+  nlohmann::json t = read_json(out + "/sweep.json");
+  EXPECT_EQ(t["status"], "partial");
+  ASSERT_EQ(t["rows"].size(), 1u);
+  EXPECT_EQ(t["rows"][0]["label"], "G=2");
+  EXPECT_EQ(t["rows"][0]["replica"], 0);
+  ASSERT_EQ(t["points"].size(), 1u);
+  // The other point, both replicas: the G=2 run is kept in the table, not run again.
+  const Result second = run_silo("sweep " + f + " --out " + out + " --only G=1");
+  ASSERT_EQ(second.code, 0) << second.output;
+  EXPECT_NE(second.output.find("(2 run now"), std::string::npos) << second.output;
+  t = read_json(out + "/sweep.json");
+  EXPECT_EQ(t["status"], "partial");
+  EXPECT_EQ(t["rows"].size(), 3u);
+  // Everything: only the one run left runs, and the sweep is complete.
+  const Result last = run_silo("sweep " + f + " --out " + out);
+  ASSERT_EQ(last.code, 0) << last.output;
+  EXPECT_NE(last.output.find("(1 run now"), std::string::npos) << last.output;
+  t = read_json(out + "/sweep.json");
+  EXPECT_EQ(t["status"], "completed");
+  EXPECT_EQ(t["rows"].size(), 4u);
+  // A filter on an axis the sweep does not have, or a value off its axis, is refused with what it has.
+  const Result no_axis = run_silo("sweep " + f + " --out " + out + " --only D=6");
+  EXPECT_EQ(no_axis.code, 2) << no_axis.output;
+  EXPECT_NE(no_axis.output.find("AXIS one of the sweep's axes (G)"), std::string::npos) << no_axis.output;
+  const Result off_axis = run_silo("sweep " + f + " --out " + out + " --only G=3");
+  EXPECT_EQ(off_axis.code, 2) << off_axis.output;
+  EXPECT_NE(off_axis.output.find("'3' is not a value of axis G (1, 2)"), std::string::npos) << off_axis.output;
+}
+
 TEST(SweepCli, JobsRunShardsAtOnceAndMergeToTheSerialTable) {
   // --jobs 2: two shard processes of one thread each, then merged: the serial table bit for bit, and the
   // figures; refused together with --shard.
