@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -186,7 +187,9 @@ int sweep_command(const GlobalOptions& g, const SweepOptions& o) {
   const std::pair<int, int> shard = shard_of(o);
   const int shard_i = shard.first, shard_n = shard.second;
   const std::vector<SweepPoint> all = sweep_points(spec);
-  const std::vector<SweepPoint> mine = shard_points(all, shard_i, shard_n);
+  // With --only, the shards share the chosen points evenly: they come first in the order shards take.
+  std::vector<SweepPoint> mine = shard_points(selection_first(spec, all, o.only), shard_i, shard_n);
+  std::sort(mine.begin(), mine.end(), [](const SweepPoint& a, const SweepPoint& b) { return a.index < b.index; });
   const fs::path out = o.out.empty() ? fs::path("runs") / ("sweep-" + spec.name) : fs::path(o.out);
   fs::create_directories(out / "points");
   if (o.jobs > 1) {

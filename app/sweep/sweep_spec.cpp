@@ -144,9 +144,15 @@ std::vector<SweepPoint> sweep_points(const SweepSpec& spec) {
 std::vector<SweepPoint> shard_points(const std::vector<SweepPoint>& points, int i, int n) {
   if (n < 1 || i < 1 || i > n) throw std::runtime_error("--shard I/N needs 1 <= I <= N");
   std::vector<SweepPoint> out;
-  for (const SweepPoint& p : points)
-    if (p.index % n == i - 1) out.push_back(p);
+  for (std::size_t k = 0; k < points.size(); ++k)
+    if (static_cast<int>(k % static_cast<std::size_t>(n)) == i - 1) out.push_back(points[k]);
   return out;
+}
+
+std::vector<SweepPoint> selection_first(const SweepSpec& spec, const std::vector<SweepPoint>& points, const std::vector<std::string>& only) {
+  std::vector<SweepPoint> ordered = points;
+  std::stable_partition(ordered.begin(), ordered.end(), [&](const SweepPoint& p) { return point_selected(spec, p, only); });
+  return ordered;
 }
 
 bool point_selected(const SweepSpec& spec, const SweepPoint& point, const std::vector<std::string>& only) {

@@ -50,11 +50,14 @@ struct SweepPoint {
 SweepSpec read_sweep(const std::string& path);
 // Every point of the grid.
 std::vector<SweepPoint> sweep_points(const SweepSpec& spec);
-// The share of shard i of n (1 ≤ i ≤ n): the points whose index ≡ i − 1 (mod n).
+// The share of shard i of n (1 ≤ i ≤ n): the points whose position in `points` ≡ i − 1 (mod n).
 std::vector<SweepPoint> shard_points(const std::vector<SweepPoint>& points, int i, int n);
 // Whether a point lies in the sub-grid of `only` filters ("KEY=V1,V2,...": the point's value on axis
 // KEY is one of the V; several filters must all hold). A KEY that is not an axis, or a V that is not
 // one of its values (relative tolerance 1e-9), is a std::runtime_error that lists what the grid has.
 bool point_selected(const SweepSpec& spec, const SweepPoint& point, const std::vector<std::string>& only);
+// The grid in the order shards take it: the points `only` selects first, then the others, each in
+// grid order, so that every shard gets its share of what runs now (with no filter: the grid order).
+std::vector<SweepPoint> selection_first(const SweepSpec& spec, const std::vector<SweepPoint>& points, const std::vector<std::string>& only);
 
 }  // namespace silo::app

@@ -61,6 +61,25 @@ range = [6, 10, 3]
   EXPECT_EQ(seen.size(), 18u);
   for (int k = 0; k < 18; ++k) EXPECT_EQ(seen.count(k), 1u) << k;
   EXPECT_THROW(shard_points(pts, 5, 4), std::runtime_error);
+  // --only D=8: 6 of the 18 points. In grid order they all have an odd index, so shards by index would
+  // give both to one of two shards; taken selection first, each shard gets 3, and all 18 stay covered.
+  const std::vector<std::string> only = {"D=8"};
+  const auto ordered = silo::app::selection_first(spec, pts, only);
+  ASSERT_EQ(ordered.size(), 18u);
+  std::multiset<int> again;
+  for (int i = 1; i <= 2; ++i) {
+    int chosen = 0;
+    for (const auto& p : shard_points(ordered, i, 2)) {
+      again.insert(p.index);
+      chosen += silo::app::point_selected(spec, p, only);
+    }
+    EXPECT_EQ(chosen, 3) << "shard " << i;
+  }
+  for (int k = 0; k < 18; ++k) EXPECT_EQ(again.count(k), 1u) << k;
+  EXPECT_TRUE(silo::app::point_selected(spec, pts[1], {"E=1e4", "D=8,10"}));
+  EXPECT_FALSE(silo::app::point_selected(spec, pts[1], {"E=1e5"}));
+  EXPECT_THROW(silo::app::point_selected(spec, pts[1], {"E=2e4"}), std::runtime_error);
+  EXPECT_THROW(silo::app::point_selected(spec, pts[1], {"E"}), std::runtime_error);
 }
 
 TEST(Sweep, BadFilesAreNamed) {
