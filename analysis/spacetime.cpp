@@ -104,6 +104,12 @@ SpacetimeSampler::SpacetimeSampler(double height_m, double bin_height_m, double 
   count_.assign(n + 2, 0);
 }
 
+void SpacetimeSampler::set_open_width_fractions(std::vector<double> fraction_per_bin) {
+  if (fraction_per_bin.size() != heights_m_.size())
+    throw std::invalid_argument("SpacetimeSampler: one open-width fraction per bin");
+  open_fraction_ = std::move(fraction_per_bin);
+}
+
 void SpacetimeSampler::sample(double time_s, std::span<const double> y_m, std::span<const double> vy_m_per_s,
                               std::span<const double> radius_m) {
   const std::size_t n_particles = std::min({y_m.size(), vy_m_per_s.size(), radius_m.size()});
@@ -164,6 +170,7 @@ void SpacetimeSampler::sample(double time_s, std::span<const double> y_m, std::s
     const std::int32_t n = count_[j + 1];
     c.vy_m_per_s[j] = n > 0 ? static_cast<double>(vy_fixed_[j + 1]) / kVyScale / n : kNaN;
     c.phi[j] = static_cast<double>(vol_fixed_[j + 1]) / kVolScale;
+    if (!open_fraction_.empty()) c.phi[j] = open_fraction_[j] > 0 ? c.phi[j] / open_fraction_[j] : 0.0;
   }
   ++sampled_;
   if (pending_.size() >= max_pending_) {

@@ -68,6 +68,11 @@ class SpacetimeSampler {
   SpacetimeSampler(double height_m, double bin_height_m, double width_m, double depth_m,
                    std::size_t window_columns = 4096, std::size_t max_pending_columns = 1 << 16);
 
+  // The fraction of the box's width that is open in each bin (1 = all of it; a hopper's wedge takes
+  // the rest): φ is divided by it, so that it is the volume fraction of the open part. One value per
+  // bin; not called = 1 everywhere.
+  void set_open_width_fractions(std::vector<double> fraction_per_bin);
+
   // Bins one state. The spans (same length, any memory order) hold centre heights (m), vertical
   // velocities (m/s) and radii (m). Particles whose centre lies outside [0, n_bins*bin) count for no
   // bin's velocity; their sphere parts inside the bins still count for φ.
@@ -95,6 +100,7 @@ class SpacetimeSampler {
 
  private:
   double bin_height_m_, bin_volume_m3_;
+  std::vector<double> open_fraction_;  // per bin, empty = 1
   std::vector<double> heights_m_;
   std::size_t window_columns_, max_pending_;
   std::deque<Column> window_;

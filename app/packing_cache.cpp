@@ -36,6 +36,9 @@ std::string settle_key(const sim::SimConfig& c) {
     << c.depth_m << '|' << c.gravity_g << '|' << c.dt_s << '|' << static_cast<int>(c.init) << '|' << c.seed << '|'
     << c.init_speed_m_per_s << '|' << c.settle_ke_per_particle_j << '|' << c.settle_max_time_s << '|'
     << c.settle_damping_per_s << '|' << c.settle_extension << '|' << static_cast<int>(c.dimension) << '|' << static_cast<int>(c.precision);
+  // A hopper's wedge ends at the outlet's edges, so its packing depends on D (a flat silo's does not:
+  // the plug is in while it settles). Flat silos keep the key they always had.
+  if (c.hopper_half_angle_deg > 0) s << "|hopper|" << c.hopper_half_angle_deg << '|' << c.outlet_width_m;
   // FNV-1a 64 of the description.
   std::uint64_t h = 1469598103934665603ULL;
   for (unsigned char ch : s.str()) h = (h ^ ch) * 1099511628211ULL;

@@ -205,6 +205,7 @@ std::vector<SceneKey> make_keys() {
       real("silo.height_m", "silo height H (y), m", REF(sim.height_m)),
       real("silo.depth_m", "silo depth (z, between front and back walls), m", REF(sim.depth_m)),
       real("silo.outlet_width_m", "outlet width D, centred, m", REF(sim.outlet_width_m)),
+      real("silo.hopper_half_angle_deg", "a wedge above the outlet: its walls' half-angle from the vertical, degrees (0 = a flat floor)", REF(sim.hopper_half_angle_deg)),
       real("gravity.g", "gravity G in multiples of g = 9.8 m/s^2", REF(sim.gravity_g)),
       real("time.dt_s", "time step, s (set from the rule when time.dt_rule = \"contact\")", REF(sim.dt_s)),
       choice<sim::TimeStepRule>("time.dt_rule", "\"fixed\" (time.dt_s as given) or \"contact\" (a fraction of the Hertz collision time)",

@@ -34,6 +34,7 @@ target_include_directories(silo_render PRIVATE ${SILO_OSMESA_INCLUDE_DIR})
 # Order matters: libOSMesa first so the executable's DT_NEEDED lists it before VTK's glvnd libraries,
 # and core gl* symbols (glGetString, glFinish, ...) bind to OSMesa.
 target_link_libraries(silo_render PUBLIC
+  silo_sim
   ${SILO_OSMESA_LIBRARY}
   VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType
   VTK::InteractionStyle VTK::ChartsCore VTK::RenderingContext2D VTK::RenderingContextOpenGL2

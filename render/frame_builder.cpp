@@ -132,12 +132,13 @@ void annotate_silo(const FrameInput& in, const Layout& L, DrawList* d) {
     add_frame(d, r, {120, 120, 120}, 1);
     auto px = [&](double x_m) { return r.x0 + (x_m - v.window.x0_m) * s; };
     auto py = [&](double y_m) { return r.y0 + (y_m - st.y0_m) * s; };
-    // Walls x = 0 and x = width over y >= 0, and the floor y = 0 on both sides of the outlet.
-    const double segs[4][4] = {{0, 0, 0, in.height_m},
-                               {in.width_m, 0, in.width_m, in.height_m},
-                               {0, 0, half_gap, 0},
-                               {in.width_m - half_gap, 0, in.width_m, 0}};
-    for (const auto& g : segs) {
+    // The scene's walls; without them (a foreign frame) the flat silo: walls x = 0 and x = width over
+    // y >= 0, and the floor y = 0 on both sides of the outlet.
+    const std::vector<std::array<double, 4>> flat = {{0, 0, 0, in.height_m},
+                                                     {in.width_m, 0, in.width_m, in.height_m},
+                                                     {0, 0, half_gap, 0},
+                                                     {in.width_m - half_gap, 0, in.width_m, 0}};
+    for (const auto& g : in.wall_segments_m.empty() ? flat : in.wall_segments_m) {
       double x0 = px(g[0]), y0 = py(g[1]), x1 = px(g[2]), y1 = py(g[3]);
       if (clip_segment(&x0, &y0, &x1, &y1, r.x0, r.x1, r.y0, r.y1)) add_line(d, x0, y0, x1, y1, kInk, tw);
     }

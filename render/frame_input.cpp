@@ -5,6 +5,7 @@
 
 #include "sim/config.h"
 #include "sim/snapshot.h"
+#include "sim/walls/wall_list.h"
 
 namespace silo::render {
 
@@ -20,6 +21,10 @@ void FrameInput::set_scene(const sim::SimConfig& cfg) {
   width_m = cfg.width_m;
   height_m = cfg.height_m;
   outlet_width_m = cfg.outlet_width_m;
+  wall_segments_m.clear();
+  for (const sim::Polyline& line : sim::WallList(cfg).outline(false))
+    for (std::size_t k = 1; k < line.size(); ++k)
+      wall_segments_m.push_back({line[k - 1].first, line[k - 1].second, line[k].first, line[k].second});
   labels.gravity_g = cfg.gravity_g;
   labels.youngs_modulus_pa = cfg.youngs_modulus_pa;
   labels.outlet_width_m = cfg.outlet_width_m;

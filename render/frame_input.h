@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -78,6 +79,9 @@ struct FrameInput {
   double height_m = 700.0;
   double outlet_width_m = 15.0;
   double fill_height_m = kNaN;             // top of the granular column (NaN = computed from max(y + r))
+  // The walls as drawn, segments (x0, y0, x1, y1) in m, from the scene's wall list (sim/walls/); empty =
+  // the flat silo drawn from width_m, height_m and outlet_width_m (a frame from a foreign file).
+  std::vector<std::array<double, 4>> wall_segments_m;
   // Particles (same length each), positions and radius in m, vertical velocity in m/s.
   std::vector<double> x_m, y_m, vy_m_per_s, radius_m;
   double vy_min_m_per_s = -2.0;            // colour range of the discs

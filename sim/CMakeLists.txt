@@ -14,6 +14,10 @@ add_library(silo_sim STATIC
   protocol.cpp
   validate.cpp
   time_step.cpp
+  walls/wall_list.cpp
+  walls/plane_wall.cpp
+  walls/floor_wall.cpp
+  walls/segment_wall.cpp
 )
 target_include_directories(silo_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(silo_sim PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen)

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "sim/particles.h"
+#include "sim/walls/wall_list.h"
 
 namespace silo::sim {
 
@@ -32,9 +33,18 @@ std::string checkpoint_problem(const Checkpoint& c, const SimConfig& cfg) {
                       {"fz", c.fz.size()},         {"tx", c.tx.size()}, {"ty", c.ty.size()}, {"tz", c.tz.size()}};
   for (const auto& a : per_particle)
     if (a.size != n) return std::string("checkpoint: ") + a.name + say(" holds %lld values for %lld particles", static_cast<long long>(a.size), N);
-  if (c.wall_history.size() != n * kWallSlots * 3)
-    return say("checkpoint: wall_history holds %lld values, expected %lld (5 walls x 3 per particle)", static_cast<long long>(c.wall_history.size()),
-               N * kWallSlots * 3);
+  const int slots = c.wall_slots();
+  if (slots > kMaxWallSlots) return say("checkpoint: %lld walls named, at most %lld", slots, kMaxWallSlots);
+  if (c.wall_history.size() != n * slots * 3)
+    return say("checkpoint: wall_history holds %lld values, expected %lld", static_cast<long long>(c.wall_history.size()), N * slots * 3) +
+           " (" + std::to_string(slots) + " walls x 3 per particle)";
+  // Each wall the checkpoint names must be one of the scene's (its histories go to that wall's slot).
+  {
+    const std::vector<std::string> scene_ids = WallList(cfg).slot_ids();
+    for (const std::string& id : c.wall_ids)
+      if (std::find(scene_ids.begin(), scene_ids.end(), id) == scene_ids.end())
+        return "checkpoint: it holds contact histories of a wall '" + id + "' that the scene does not have";
+  }
   const std::size_t p = c.pair_tag_a.size();
   if (c.pair_tag_b.size() != p || c.pair_history.size() != 3 * p)
     return say("checkpoint: the pair arrays disagree (%lld first tags, %lld second tags)", static_cast<long long>(p),
@@ -84,8 +94,8 @@ std::string checkpoint_problem(const Checkpoint& c, const SimConfig& cfg) {
                         c.fx[k],     c.fy[k], c.fz[k], c.tx[k], c.ty[k], c.tz[k]};
     for (double x : v)
       if (!std::isfinite(x)) return say("checkpoint: particle tag %lld has a non-finite value (NaN or infinity)", t);
-    for (int i = 0; i < kWallSlots * 3; ++i)
-      if (!std::isfinite(c.wall_history[k * kWallSlots * 3 + i])) return say("checkpoint: particle tag %lld has a non-finite wall history", t);
+    for (int i = 0; i < slots * 3; ++i)
+      if (!std::isfinite(c.wall_history[k * slots * 3 + i])) return say("checkpoint: particle tag %lld has a non-finite wall history", t);
     if (!(c.radius[k] > 0)) return say("checkpoint: particle tag %lld has radius %g m", t, 0, c.radius[k]);
     if (c.x[k] < -d || c.x[k] > cfg.width_m + d || c.z[k] < -d || c.z[k] > cfg.depth_m + d)
       return say("checkpoint: particle tag %lld lies outside the silo's walls (x = %g m", t, 0, c.x[k]) + ", z = " + std::to_string(c.z[k]) + " m)";
@@ -100,9 +110,9 @@ std::string checkpoint_problem(const Checkpoint& c, const SimConfig& cfg) {
     for (double q : {c.tx[k], c.ty[k], c.tz[k]})
       if (!(std::abs(q) <= max_force * d)) return say("checkpoint: particle tag %lld carries a torque of %g N m", t, 0, q);
     // The tangential histories are displacements: a contact breaks long before it slides a diameter.
-    for (int i = 0; i < kWallSlots * 3; ++i)
-      if (!(std::abs(c.wall_history[k * kWallSlots * 3 + i]) <= 10 * d))
-        return say("checkpoint: particle tag %lld has a wall history of %g m", t, 0, c.wall_history[k * kWallSlots * 3 + i]);
+    for (int i = 0; i < slots * 3; ++i)
+      if (!(std::abs(c.wall_history[k * slots * 3 + i]) <= 10 * d))
+        return say("checkpoint: particle tag %lld has a wall history of %g m", t, 0, c.wall_history[k * slots * 3 + i]);
     const double spin = std::sqrt(c.wx[k] * c.wx[k] + c.wy[k] * c.wy[k] + c.wz[k] * c.wz[k]);
     if (!(spin * c.radius[k] <= max_speed)) return say("checkpoint: particle tag %lld spins at %g rad/s", t, 0, spin);
   }

@@ -11,7 +11,8 @@ namespace silo::sim {
 
 // "" if cp is consistent with itself and with the scene cfg; otherwise the first problem, naming the
 // field and the particle or pair:
-//  - every per-particle array holds one value per particle, the wall histories kWallSlots × 3 each,
+//  - every per-particle array holds one value per particle, the wall histories 3 per named wall
+//    (each a wall of the scene),
 //    the pair arrays one row (3 history values) per pair, the exits a time per tag;
 //  - tags strictly increasing, in [0, particles.count), no tag both in the silo and among the exits;
 //  - each pair's tags are particles in the silo, the first below the second;

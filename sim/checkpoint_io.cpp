@@ -42,6 +42,12 @@ void each_vector(Checkpoint& c, F&& f) {
   f(c.pair_tag_a); f(c.pair_tag_b); f(c.pair_history); f(c.exit_tag); f(c.exit_time_s);
 }
 
+std::string joined_ids(const std::vector<std::string>& ids) {
+  std::string s;
+  for (const std::string& id : ids) s += (s.empty() ? "" : ",") + id;
+  return s;
+}
+
 }  // namespace
 
 // FNV-1a, 64 bit, over the bytes between the magic and the checksum: any flipped byte changes it.
@@ -60,6 +66,11 @@ void write_checkpoint_binary(const std::string& path, const Checkpoint& cp) {
   put(body, cp.rng_state);
   Checkpoint& c = const_cast<Checkpoint&>(cp);
   each_vector(c, [&](auto& v) { put_vec(body, v); });
+  // The wall ids, comma-separated, after the arrays (only when named: a flat silo's file is as before).
+  if (!cp.wall_ids.empty()) {
+    const std::string ids = joined_ids(cp.wall_ids);
+    put_vec(body, std::vector<char>(ids.begin(), ids.end()));
+  }
   const std::string b = body.str();
   const std::uint64_t sum = fnv1a(b.data(), b.size());
   // A name of this process's own: runs sharing the cache may write the same packing at once.
@@ -105,6 +116,17 @@ bool read_checkpoint_binary(const std::string& path, Checkpoint& cp, std::string
   bool ok = true;
   each_vector(cp, [&](auto& v) { ok = ok && get_vec(body, v, body_size); });
   if (!ok) return fail("truncated arrays");
+  cp.wall_ids.clear();
+  if (body.peek() != std::char_traits<char>::eof()) {
+    std::vector<char> ids;
+    if (!get_vec(body, ids, body_size)) return fail("truncated wall ids");
+    std::string id;
+    for (char ch : ids) {
+      if (ch == ',') cp.wall_ids.push_back(id), id.clear();
+      else id += ch;
+    }
+    cp.wall_ids.push_back(id);
+  }
   return true;
 }
 

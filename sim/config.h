@@ -27,6 +27,7 @@ struct SimConfig {
   double height_m = 700.0;                 // silo.height_m  (y, gravity along -y)
   double depth_m = 1.1;                    // silo.depth_m   (z, front/back walls)
   double outlet_width_m = 15.0;            // silo.outlet_width_m (D, centred at width/2)
+  double hopper_half_angle_deg = 0.0;      // silo.hopper_half_angle_deg (θ from the vertical of a wedge above the outlet; 0 = flat floor)
   // gravity.*
   double gravity_g = 1.0;                  // gravity.g  (multiples of g = 9.8 m/s^2)
   // time.*

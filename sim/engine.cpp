@@ -34,7 +34,8 @@ Engine::Engine(const SimConfig& cfg) : cfg_(cfg) {
   setup_geometry();
   rng_state_ = cfg_.seed;
   SplitMix64 rng{rng_state_};
-  silo::sim::create_particles(cfg_, rng, p_);
+  p_.set_wall_slots(walls_.slots());
+  silo::sim::create_particles(cfg_, walls_, rng, p_);
   rng_state_ = rng.state;
   max_tag_ = static_cast<std::int32_t>(p_.size());
   rebuild();
@@ -61,6 +62,7 @@ Engine::Engine(const SimConfig& cfg, const Checkpoint& cp) : cfg_(cfg) {
                     static_cast<long long>(cp.tag[k]), cp.radius[k], r0);
       throw SimError(msg);
     }
+  p_.set_wall_slots(walls_.slots());
   p_.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     p_.tag[k] = cp.tag[k];
@@ -73,12 +75,21 @@ Engine::Engine(const SimConfig& cfg, const Checkpoint& cp) : cfg_(cfg) {
     p_.tx[k] = cp.tx[k]; p_.ty[k] = cp.ty[k]; p_.tz[k] = cp.tz[k];
     max_tag_ = std::max(max_tag_, cp.tag[k] + 1);
   }
+  // Wall histories by wall id: the checkpoint's slot s goes to the engine's slot of the same wall
+  // (checkpoint_problem has checked that the scene has each wall the checkpoint names).
+  const std::vector<std::string> cp_ids = cp.wall_ids.empty() ? flat_silo_wall_ids() : cp.wall_ids;
+  const int cp_slots = static_cast<int>(cp_ids.size());
+  std::vector<int> to_slot(cp_ids.size());
+  for (std::size_t s = 0; s < cp_ids.size(); ++s)
+    to_slot[s] = static_cast<int>(std::find(walls_.slot_ids().begin(), walls_.slot_ids().end(), cp_ids[s]) - walls_.slot_ids().begin());
   for (std::size_t k = 0; k < n; ++k) {
-    const double* h = &cp.wall_history[k * kWallSlots * 3];
-    p_.set_wall_history(k, h);
-    for (int slot = 0; slot < kWallSlots; ++slot)
-      if (h[3 * slot] != 0.0 || h[3 * slot + 1] != 0.0 || h[3 * slot + 2] != 0.0)
+    const double* h = &cp.wall_history[k * cp_slots * 3];
+    for (int s = 0; s < cp_slots; ++s) {
+      const int slot = to_slot[s];
+      for (int c = 0; c < 3; ++c) p_.wall_h[3 * slot + c][k] = h[3 * s + c];
+      if (h[3 * s] != 0.0 || h[3 * s + 1] != 0.0 || h[3 * s + 2] != 0.0)
         p_.wall_touch[k] |= static_cast<std::uint8_t>(1u << slot);
+    }
   }
   for (std::size_t e = 0; e < cp.exit_tag.size(); ++e) {
     exits_.push_back({cp.exit_tag[e], cp.exit_time_s[e]});
@@ -116,10 +127,10 @@ void Engine::flatten_to_plane() {
     p_.z[k] = z_mid;
     p_.vz[k] = p_.wx[k] = p_.wy[k] = 0.0;
     p_.fz[k] = p_.tx[k] = p_.ty[k] = 0.0;
-    for (int slot = 0; slot < kWallSlots; ++slot) p_.wall_h[3 * slot + 2][k] = 0.0;
-    for (int slot : {kWallZLo, kWallZHi})
+    for (int slot = 0; slot < p_.wall_slots(); ++slot) p_.wall_h[3 * slot + 2][k] = 0.0;
+    for (int slot : {kSlotFront, kSlotBack})
       for (int c = 0; c < 3; ++c) p_.wall_h[3 * slot + c][k] = 0.0;
-    p_.wall_touch[k] &= static_cast<std::uint8_t>(~((1u << kWallZLo) | (1u << kWallZHi)));
+    p_.wall_touch[k] &= static_cast<std::uint8_t>(~((1u << kSlotFront) | (1u << kSlotBack)));
   }
   for (auto& h : nl_.hz) h = 0.0;
 }
@@ -128,15 +139,14 @@ void Engine::flatten_to_plane() {
 // force evaluation does).
 void Engine::refresh_forces() {
   const std::vector<double> hx = nl_.hx, hy = nl_.hy, hz = nl_.hz;
-  std::vector<double> wh[kWallSlots * 3];
-  for (int s = 0; s < kWallSlots * 3; ++s) wh[s] = p_.wall_h[s];
+  const std::vector<std::vector<double>> wh = p_.wall_h;
   const std::vector<std::uint8_t> wall_touch = p_.wall_touch;
   compute_forces();
   kinematics_fresh_ = false;
   nl_.hx = hx;
   nl_.hy = hy;
   nl_.hz = hz;
-  for (int s = 0; s < kWallSlots * 3; ++s) p_.wall_h[s] = wh[s];
+  p_.wall_h = wh;
   p_.wall_touch = wall_touch;
   nl_.forget_idle_zero();  // the histories put back are not all zero
 }

@@ -24,6 +24,7 @@
 #include "sim/particles.h"
 #include "sim/silo_geometry.h"
 #include "sim/snapshot.h"
+#include "sim/walls/wall_list.h"
 
 namespace silo::sim {
 
@@ -71,6 +72,7 @@ class Engine {
   const Particles& particles() const { return p_; }
   const SimConfig& config() const { return cfg_; }
   const SiloGeometry& geometry() const { return geom_; }
+  const WallList& walls() const { return walls_; }
   const NeighborList& neighbours() const { return nl_; }
   const std::vector<ExitRecord>& exits() const { return exits_; }
 
@@ -101,6 +103,7 @@ class Engine {
  private:
   SimConfig cfg_;
   SiloGeometry geom_;
+  WallList walls_{cfg_};  // every wall but front and back, and the history slots (sim/walls/wall_list.h)
   ContactMaterial mat_;
   ContactConstants pair_k_, wall_k_;   // contact constants of two equal spheres, and of a sphere at a wall
   Particles p_;
@@ -137,7 +140,7 @@ class Engine {
   void gather_pair_forces(int begin, int end);  //   gravity + the pair slots (pair_forces.cpp)
   template <class T>
   void depth_wall_forces(int begin, int end);   //   front and back walls
-  void edge_wall_forces(int begin, int end);    //   side walls, bottom, outlet corners, plug
+  void edge_wall_forces(int begin, int end);    //   the wall list: sides, floor with its outlet corners and plug, hopper
   std::vector<std::int32_t> edge_candidates_;   //   (for the particles found at the last build)
   void find_edge_candidates();
   void settling_drag(int begin, int end);       //   the temporary drag

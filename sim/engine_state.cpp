@@ -51,12 +51,12 @@ double Engine::max_overlap_ratio() const {
   return m;
 }
 
-// delta/R of particle i against the nearest wall (side, front/back, bottom or outlet edge).
+// delta/R of particle i against the nearest wall (front/back and the wall list).
 double Engine::wall_overlap_ratio(std::size_t i) const {
   const double R = p_.radius[i];
-  double d = std::max(R - p_.x[i], R - (geom_.width - p_.x[i]));
+  double d = -1e300;
+  for (std::size_t w = 0; w < walls_.size(); ++w) d = std::max(d, R - walls_.wall(w).nearest(p_.x[i], p_.y[i], geom_.plug_closed).distance);
   if (geom_.has_depth_walls) d = std::max({d, R - p_.z[i], R - (geom_.depth - p_.z[i])});
-  d = std::max(d, R - closest_bottom(geom_, p_.x[i], p_.y[i]).distance);
   return d / R;
 }
 
@@ -68,9 +68,9 @@ std::uint64_t Engine::state_hash() const {
     if (i < 0) continue;
     f.add(&p_.tag[i], sizeof(std::int32_t));
     for (const auto* a : {&p_.x, &p_.y, &p_.z, &p_.vx, &p_.vy, &p_.vz, &p_.wx, &p_.wy, &p_.wz}) f.add((*a)[i]);
-    double wh[kWallSlots * 3];
+    double wh[3 * kMaxWallSlots];
     p_.wall_history_of(i, wh);
-    f.add(wh, sizeof wh);
+    f.add(wh, sizeof(double) * p_.wall_h.size());
   }
   for (const auto& e : exits_) {
     f.add(&e.tag, sizeof e.tag);
@@ -106,11 +106,14 @@ Snapshot Engine::snapshot() const {
   }
   for (std::size_t i = 0; i < n; ++i) {
     const double R = p_.radius[i];
-    const double deltas[] = {R - p_.x[i], R - (geom_.width - p_.x[i]),
-                             geom_.has_depth_walls ? R - p_.z[i] : 0.0,
-                             geom_.has_depth_walls ? R - (geom_.depth - p_.z[i]) : 0.0,
-                             R - closest_bottom(geom_, p_.x[i], p_.y[i]).distance};
-    for (double d : deltas) {
+    // Every wall's overlap, in slot order (the front and back walls at theirs).
+    double deltas[kMaxWallSlots] = {};
+    for (std::size_t w = 0; w < walls_.size(); ++w)
+      deltas[walls_.slot(w)] = R - walls_.wall(w).nearest(p_.x[i], p_.y[i], geom_.plug_closed).distance;
+    deltas[kSlotFront] = geom_.has_depth_walls ? R - p_.z[i] : 0.0;
+    deltas[kSlotBack] = geom_.has_depth_walls ? R - (geom_.depth - p_.z[i]) : 0.0;
+    for (int s = 0; s < walls_.slots(); ++s) {
+      const double d = deltas[s];
       if (d <= 0.0) continue;
       overlap[i] = std::max(overlap[i], d / R);
       // Hertz elastic part only (the damping part needs the contact's velocity).
@@ -139,6 +142,8 @@ Checkpoint Engine::checkpoint() const {
   c.time_s = time_;
   c.outlet_open = outlet_open();
   c.rng_state = rng_state_;
+  // The flat silo's checkpoints name no walls: their layout is the one they always had.
+  if (walls_.slot_ids() != flat_silo_wall_ids()) c.wall_ids = walls_.slot_ids();
   const auto idx = index_by_tag(p_, max_tag_);
   for (std::int32_t i : idx) {
     if (i < 0) continue;
@@ -149,9 +154,9 @@ Checkpoint Engine::checkpoint() const {
     c.wx.push_back(p_.wx[i]); c.wy.push_back(p_.wy[i]); c.wz.push_back(p_.wz[i]);
     c.fx.push_back(p_.fx[i]); c.fy.push_back(p_.fy[i]); c.fz.push_back(p_.fz[i]);
     c.tx.push_back(p_.tx[i]); c.ty.push_back(p_.ty[i]); c.tz.push_back(p_.tz[i]);
-    double h[kWallSlots * 3];
+    double h[3 * kMaxWallSlots];
     p_.wall_history_of(i, h);
-    c.wall_history.insert(c.wall_history.end(), h, h + kWallSlots * 3);
+    c.wall_history.insert(c.wall_history.end(), h, h + p_.wall_h.size());
   }
   // Touching pairs with their histories, sorted by (tag_a, tag_b).
   std::vector<std::size_t> ks;
@@ -192,12 +197,16 @@ void Engine::check_state() {
         fail(p_.tag[i], s.str());
       }
     const double x = p_.x[i], y = p_.y[i], z = p_.z[i];
-    const bool in_outlet = !geom_.plug_closed && x > geom_.outlet_left && x < geom_.outlet_right;
-    const bool outside = x < 0.0 || x > geom_.width || y > geom_.height + 10 * cfg_.diameter_m ||
-                         (y < 0.0 && !in_outlet) || (geom_.has_depth_walls && (z < 0.0 || z > geom_.depth));
-    if (outside) {
+    // Outside: behind a wall's surface, above the silo, or through the front or back wall.
+    const Wall* through = walls_.behind(x, y, geom_.plug_closed);
+    const bool depth_out = geom_.has_depth_walls && (z < 0.0 || z > geom_.depth);
+    if (through || depth_out || y > geom_.height + 10 * cfg_.diameter_m) {
       std::ostringstream where;
-      where << "left the silo through a wall: x = (" << x << ", " << y << ", " << z << ") m";
+      where << "left the silo through a wall";
+      if (through) where << " (" << through->id() << ")";
+      else if (depth_out) where << " (" << (z < 0.0 ? "front" : "back") << ")";
+      else where << " (above the top)";
+      where << ": x = (" << x << ", " << y << ", " << z << ") m";
       fail(p_.tag[i], where.str());
     }
   }

@@ -24,7 +24,7 @@ void set_particle(Particles& p, int k, const SimConfig& cfg, double x, double y,
 
 double mid_plane(const SimConfig& cfg) { return 0.5 * cfg.depth_m; }
 
-void create_lattice(const SimConfig& cfg, SplitMix64& rng, Particles& p) {
+void create_lattice(const SimConfig& cfg, const WallList& walls, SplitMix64& rng, Particles& p) {
   const double d = cfg.diameter_m, R = cfg.radius_m();
   const double s = kLatticeSpacing * d, pitch = s * std::sqrt(3.0) / 2.0;
   const double jitter = kLatticeJitter * d;
@@ -34,16 +34,20 @@ void create_lattice(const SimConfig& cfg, SplitMix64& rng, Particles& p) {
     const double y = R + 0.01 * d + row * pitch;
     if (y > cfg.height_m - R) throw std::runtime_error("lattice: only " + std::to_string(k) + " particles fit");
     const double x_start = R + jitter + ((row % 2) ? 0.5 * s : 0.0);
-    for (double x = x_start; x <= cfg.width_m - R - jitter && k < cfg.count; x += s, ++k) {
+    for (double x = x_start; x <= cfg.width_m - R - jitter && k < cfg.count; x += s) {
+      // A site whose jittered sphere could reach a wall of the list is left empty (the hopper's wedge;
+      // in the flat silo every site is clear: the rows start R + jitter from the walls).
+      if (walls.has_hopper() && walls.within(x, y, R + 2 * jitter, true)) continue;
       const double jx = rng.uniform(-jitter, jitter), jy = rng.uniform(-jitter, jitter);
       const double jz = planar ? 0.0 : rng.uniform(-0.5, 0.5) * std::max(0.0, cfg.depth_m - d);
       set_particle(p, k, cfg, x + jx, y + jy, mid_plane(cfg) + jz);
+      ++k;
     }
   }
 }
 
 // Random sequential addition: uniform random centres, rejected when they overlap a placed one.
-void create_random(const SimConfig& cfg, SplitMix64& rng, Particles& p) {
+void create_random(const SimConfig& cfg, const WallList& walls, SplitMix64& rng, Particles& p) {
   const double d = cfg.diameter_m, R = cfg.radius_m();
   const bool planar = cfg.dimension == Dimension::Strict2D;
   const double cell = d;
@@ -62,7 +66,7 @@ void create_random(const SimConfig& cfg, SplitMix64& rng, Particles& p) {
     const double y = rng.uniform(R, cfg.height_m - R);
     const double z = planar ? mid_plane(cfg) : rng.uniform(R, std::max(R, cfg.depth_m - R));
     const int ix = std::min(nx - 1, static_cast<int>(x / cx)), iy = std::min(ny - 1, static_cast<int>(y / cy));
-    bool free = true;
+    bool free = !walls.has_hopper() || !walls.within(x, y, R, true);
     for (int oy = std::max(0, iy - 1); oy <= std::min(ny - 1, iy + 1) && free; ++oy)
       for (int ox = std::max(0, ix - 1); ox <= std::min(nx - 1, ix + 1) && free; ++ox)
         for (int j : cells[static_cast<std::size_t>(oy) * nx + ox]) {
@@ -93,12 +97,12 @@ int lattice_capacity(const SimConfig& cfg, double spacing, double height) {
   return sites >= static_cast<double>(std::numeric_limits<int>::max()) ? std::numeric_limits<int>::max() : static_cast<int>(sites);
 }
 
-void create_particles(const SimConfig& cfg, SplitMix64& rng, Particles& p) {
+void create_particles(const SimConfig& cfg, const WallList& walls, SplitMix64& rng, Particles& p) {
   p.resize(cfg.count);
   if (cfg.init == InitMethod::Lattice)
-    create_lattice(cfg, rng, p);
+    create_lattice(cfg, walls, rng, p);
   else
-    create_random(cfg, rng, p);
+    create_random(cfg, walls, rng, p);
 }
 
 }  // namespace silo::sim

@@ -7,12 +7,14 @@
 #include "sim/config.h"
 #include "sim/particles.h"
 #include "sim/rng.h"
+#include "sim/walls/wall_list.h"
 
 namespace silo::sim {
 
-// Fills `p` with cfg.count particles inside the silo, tags 0..count-1. Throws std::runtime_error
-// when they cannot be placed (say how many fitted).
-void create_particles(const SimConfig& cfg, SplitMix64& rng, Particles& p);
+// Fills `p` with cfg.count particles inside the silo, tags 0..count-1: no centre nearer than R to a
+// wall of `walls` (a hopper's wedge stays empty). Throws std::runtime_error when they cannot be placed
+// (say how many fitted).
+void create_particles(const SimConfig& cfg, const WallList& walls, SplitMix64& rng, Particles& p);
 
 // Rows of a hexagonal lattice of spacing s in width W: particles per row and row pitch.
 int lattice_capacity(const SimConfig& cfg, double spacing, double height);

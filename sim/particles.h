@@ -8,8 +8,9 @@
 
 namespace silo::sim {
 
-// Wall contact history slots per particle: each wall (or the bottom with its outlet corners) keeps its own.
-enum WallSlot : int { kWallXLo = 0, kWallXHi, kWallZLo, kWallZHi, kWallBottom, kWallSlots };
+// The wall contact history slots a particle holds by default: the flat silo's five (sim/walls/wall_list.h
+// names them; a hopper has more, set with set_wall_slots).
+inline constexpr int kFlatSiloWallSlots = 5;
 
 struct Particles {
   std::vector<std::int32_t> tag;
@@ -22,7 +23,7 @@ struct Particles {
   std::vector<double> mass;              // kg
   // Tangential displacement per wall, m: wall_h[slot * 3 + xyz][i] (one array per slot and
   // component, so the wall kernel reads them contiguously; checkpoints hold them as [i][slot][xyz]).
-  std::vector<double> wall_h[kWallSlots * 3];
+  std::vector<std::vector<double>> wall_h = std::vector<std::vector<double>>(kFlatSiloWallSlots * 3);
   std::vector<std::uint8_t> wall_touch;  // bit per wall slot: that slot holds a history (is touching)
 
   std::size_t size() const { return tag.size(); }
@@ -45,12 +46,16 @@ struct Particles {
   // (the particles it leaves out are dropped).
   void gather(const std::vector<std::int32_t>& order);
 
-  // Wall histories of particle i as [slot][xyz] (the checkpoint layout), and back.
-  void wall_history_of(std::size_t i, double out[kWallSlots * 3]) const {
-    for (int s = 0; s < kWallSlots * 3; ++s) out[s] = wall_h[s][i];
+  int wall_slots() const { return static_cast<int>(wall_h.size() / 3); }
+  // Sets the number of wall history slots (before any particle is created).
+  void set_wall_slots(int slots) { wall_h.assign(static_cast<std::size_t>(slots) * 3, std::vector<double>(size(), 0.0)); }
+
+  // Wall histories of particle i as [slot][xyz] (the checkpoint layout; wall_slots() × 3 values), and back.
+  void wall_history_of(std::size_t i, double* out) const {
+    for (std::size_t s = 0; s < wall_h.size(); ++s) out[s] = wall_h[s][i];
   }
-  void set_wall_history(std::size_t i, const double in[kWallSlots * 3]) {
-    for (int s = 0; s < kWallSlots * 3; ++s) wall_h[s][i] = in[s];
+  void set_wall_history(std::size_t i, const double* in) {
+    for (std::size_t s = 0; s < wall_h.size(); ++s) wall_h[s][i] = in[s];
   }
 };
 

@@ -53,6 +53,13 @@ std::vector<ConfigIssue> validate(const SimConfig& c) {
   if (c.outlet_width_m <= 0 || c.outlet_width_m >= c.width_m || !std::isfinite(c.outlet_width_m))
     out.push_back({"silo.outlet_width_m", fmt(c.outlet_width_m),
                    "must be > 0 and narrower than the silo (silo.width_m = " + fmt(c.width_m) + " m)"});
+  range("silo.hopper_half_angle_deg", c.hopper_half_angle_deg, 0, 80, false, "must be in [0, 80] degrees from the vertical (0 = a flat floor)");
+  if (c.hopper_half_angle_deg > 0 && std::isfinite(c.width_m) && c.outlet_width_m < c.width_m) {
+    const double h = 0.5 * (c.width_m - c.outlet_width_m) / std::tan(c.hopper_half_angle_deg * M_PI / 180.0);
+    if (!(h < 0.5 * c.height_m))
+      out.push_back({"silo.hopper_half_angle_deg", fmt(c.hopper_half_angle_deg),
+                     "makes a wedge " + fmt(h) + " m high: more than half the silo's height (silo.height_m = " + fmt(c.height_m) + " m)"});
+  }
   range("gravity.g", c.gravity_g, 0, 1e3, false, "must be >= 0 (in multiples of g = 9.8 m/s^2; the paper uses 0.1 to 20)");
   range("neighbours.skin_m", c.skin_m, 0, 10 * c.diameter_m, true, "must be > 0 and at most 10 diameters");
   range("protocol.settle_max_time_s", c.settle_max_time_s, 0, 1e6, false, "must be >= 0 s");

@@ -8,8 +8,9 @@
 //   computes the contact with the nearer of the two (a sphere cannot touch both, depth >= d);
 //   the farther wall's history is cleared. A sphere clear of both goes through the same
 //   arithmetic with zero overlap, which gives zero force.
-// - the side walls and the bottom (with the outlet corners and the plug): a few percent of the
-//   spheres, found by a cheap test; a bit per slot in wall_touch says which hold a history.
+// - the wall list (sim/walls/wall_list.h: the side walls, the floor with the outlet corners and the
+//   plug, a hopper's inclined walls): a few percent of the spheres, found at each neighbour build;
+//   each wall gives the nearest surface point, and a bit per slot in wall_touch says which hold a history.
 // Then the temporary settling drag F -= c m v, T -= c I w.
 #include <algorithm>
 #include <cmath>
@@ -17,10 +18,6 @@
 #include "sim/engine.h"
 
 namespace silo::sim {
-namespace {
-// The wall_touch bits of the side walls and the bottom.
-constexpr std::uint8_t kEdgeBits = (1u << kWallXLo) | (1u << kWallXHi) | (1u << kWallBottom);
-}  // namespace
 
 // The per-particle pass, in blocks of particles so that each block's forces stay in L1 between
 // the sum of its pair slots, its walls and the drag, and so that a step has one synchronisation
@@ -92,12 +89,12 @@ void Engine::depth_wall_forces(int begin, int end) {
   const double* __restrict wx = p.wx.data(); const double* __restrict wy = p.wy.data();
   double* __restrict fx = p.fx.data(); double* __restrict fy = p.fy.data(); double* __restrict fz = p.fz.data();
   double* __restrict tx = p.tx.data(); double* __restrict ty = p.ty.data();
-  double* __restrict lo_x = p.wall_h[3 * kWallZLo].data();
-  double* __restrict lo_y = p.wall_h[3 * kWallZLo + 1].data();
-  double* __restrict lo_z = p.wall_h[3 * kWallZLo + 2].data();
-  double* __restrict hi_x = p.wall_h[3 * kWallZHi].data();
-  double* __restrict hi_y = p.wall_h[3 * kWallZHi + 1].data();
-  double* __restrict hi_z = p.wall_h[3 * kWallZHi + 2].data();
+  double* __restrict lo_x = p.wall_h[3 * kSlotFront].data();
+  double* __restrict lo_y = p.wall_h[3 * kSlotFront + 1].data();
+  double* __restrict lo_z = p.wall_h[3 * kSlotFront + 2].data();
+  double* __restrict hi_x = p.wall_h[3 * kSlotBack].data();
+  double* __restrict hi_y = p.wall_h[3 * kSlotBack + 1].data();
+  double* __restrict hi_z = p.wall_h[3 * kSlotBack + 2].data();
 #pragma omp simd
   for (int i = begin; i < end; ++i) {
     const bool lo = z[i] < mid;
@@ -128,59 +125,56 @@ void Engine::depth_wall_forces(int begin, int end) {
 template void Engine::depth_wall_forces<double>(int, int);
 template void Engine::depth_wall_forces<float>(int, int);
 
-// The particles that may meet a side wall or the bottom before the next build: within R + skin
-// of one now (none moves more than skin/2 between builds), or holding a history there.
+// The particles that may meet a wall of the list before the next build: within R + skin of one now
+// (none moves more than skin/2 between builds), or holding a history there.
 void Engine::find_edge_candidates() {
   const double R = cfg_.radius_m(), reach = R + cfg_.skin_m;
+  const std::uint8_t edge_bits = walls_.edge_bits();
   edge_candidates_.clear();
   for (int i = 0; i < static_cast<int>(p_.size()); ++i)
-    if (p_.x[i] < reach || p_.x[i] > geom_.width - reach || p_.y[i] < reach || (p_.wall_touch[i] & kEdgeBits))
-      edge_candidates_.push_back(i);
+    if ((p_.wall_touch[i] & edge_bits) || walls_.within(p_.x[i], p_.y[i], reach, geom_.plug_closed)) edge_candidates_.push_back(i);
 }
 
-// Side walls x = 0 and x = W, and the bottom (closest point: floor, outlet corner, or the plug),
-// for the edge candidates among the particles [begin, end).
+// The walls of the list, in their order, for the edge candidates among the particles [begin, end):
+// each wall's nearest surface point gives the overlap delta = R − distance and the normal.
 void Engine::edge_wall_forces(int begin, int end) {
   Particles& p = p_;
-  const SiloGeometry g = geom_;
+  const bool plug_closed = geom_.plug_closed;
   const ContactConstants k = wall_k_;
   const double dt = cfg_.dt_s, R = cfg_.radius_m();
+  const std::size_t n_walls = walls_.size();
   const auto first = std::lower_bound(edge_candidates_.begin(), edge_candidates_.end(), begin);
   for (auto it = first; it != edge_candidates_.end() && *it < end; ++it) {
     const int i = *it;
     const double x = p.x[i], y = p.y[i];
-    const double d_xlo = R - x, d_xhi = R - (g.width - x);
-    const bool near_bottom = y < R;
     std::uint8_t mask = p.wall_touch[i];
-    if ((mask & kEdgeBits) == 0 && d_xlo <= 0 && d_xhi <= 0 && !near_bottom) continue;
+    const bool had_history = (mask & walls_.edge_bits()) != 0;
+    bool touching = false;
     double fx = 0, fy = 0, fz = 0, tx = 0, ty = 0, tz = 0;
-    auto contact = [&](int slot, double delta, double nx, double ny) __attribute__((always_inline)) {
-      double h[3] = {p.wall_h[3 * slot][i], p.wall_h[3 * slot + 1][i], p.wall_h[3 * slot + 2][i]};
+    for (std::size_t w = 0; w < n_walls; ++w) {
+      const int slot = walls_.slot(w);
+      const WallPoint np = walls_.wall(w).nearest(x, y, plug_closed);
+      const double delta = R - np.distance;
       const std::uint8_t bit = static_cast<std::uint8_t>(1u << slot);
       if (delta <= 0.0) {
         if (mask & bit) {
           p.wall_h[3 * slot][i] = p.wall_h[3 * slot + 1][i] = p.wall_h[3 * slot + 2][i] = 0.0;
           mask &= static_cast<std::uint8_t>(~bit);
         }
-        return;
+        continue;
       }
       mask |= bit;
-      const ContactInput c{nx, ny, 0.0, delta, p.vx[i], p.vy[i], p.vz[i], R * p.wx[i], R * p.wy[i], R * p.wz[i]};
+      touching = true;
+      double h[3] = {p.wall_h[3 * slot][i], p.wall_h[3 * slot + 1][i], p.wall_h[3 * slot + 2][i]};
+      const ContactInput c{np.nx, np.ny, 0.0, delta, p.vx[i], p.vy[i], p.vz[i], R * p.wx[i], R * p.wy[i], R * p.wz[i]};
       const ContactOutput o = hertz_mindlin(k, c, dt, h);
       p.wall_h[3 * slot][i] = h[0];
       p.wall_h[3 * slot + 1][i] = h[1];
       p.wall_h[3 * slot + 2][i] = h[2];
       fx += o.fx; fy += o.fy; fz += o.fz;
       tx -= R * o.cx; ty -= R * o.cy; tz -= R * o.cz;
-    };
-    contact(kWallXLo, d_xlo, 1.0, 0.0);
-    contact(kWallXHi, d_xhi, -1.0, 0.0);
-    if (near_bottom) {
-      const BottomContact b = closest_bottom(g, x, y);
-      contact(kWallBottom, R - b.distance, b.nx, b.ny);
-    } else {
-      contact(kWallBottom, -1.0, 0.0, 1.0);
     }
+    if (!had_history && !touching) continue;  // nothing to add (and −0 forces stay −0)
     p.wall_touch[i] = mask;
     p.fx[i] += fx; p.fy[i] += fy; p.fz[i] += fz;
     p.tx[i] += tx; p.ty[i] += ty; p.tz[i] += tz;

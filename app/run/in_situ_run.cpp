@@ -18,6 +18,19 @@ InSituRun::InSituRun(const Scene& scene, std::unique_ptr<sim::Engine> engine, Ru
       schedule_(std::move(schedule)),
       sampler_(scene.sim.height_m, scene.output.bin_height_m, scene.sim.width_m, scene.sim.depth_m) {
   schedule_.sample_every = std::max(1, schedule_.sample_every);
+  // A hopper's wedge closes part of the lowest bins: φ there is that of the open part (the mean open
+  // width over 16 heights in each bin; the flat silo's bins are whole, and φ is left as it is).
+  const sim::WallList& walls = engine_->walls();
+  if (walls.has_hopper()) {
+    std::vector<double> open(sampler_.n_bins());
+    const double h = sampler_.bin_height_m();
+    for (std::size_t j = 0; j < open.size(); ++j) {
+      double sum = 0;
+      for (int k = 0; k < 16; ++k) sum += walls.open_width_m((static_cast<double>(j) + (k + 0.5) / 16.0) * h);
+      open[j] = sum / 16.0 / scene.sim.width_m;
+    }
+    sampler_.set_open_width_fractions(std::move(open));
+  }
   first_step_ = engine_->step_count();
   exits_published_ = engine_->exits().size();
   const auto& draws = schedule_.draw_steps;

@@ -77,7 +77,7 @@ constexpr Entry kNotes[] = {
   {DatasetTable::Checkpoint, "tx", {"N m", "torque of the last step, x"}},
   {DatasetTable::Checkpoint, "ty", {"N m", "torque of the last step, y"}},
   {DatasetTable::Checkpoint, "tz", {"N m", "torque of the last step, z"}},
-  {DatasetTable::Checkpoint, "wall_history", {"m", "tangential spring of each wall contact slot [particle][slot][xyz]"}},
+  {DatasetTable::Checkpoint, "wall_history", {"m", "tangential spring of each wall contact slot [particle][slot][xyz]; the slots are the walls named by the group attribute wall_ids (absent: left, right, front, back, floor)"}},
   {DatasetTable::Checkpoint, "pair_tag_a", {"", "lower tag of each touching pair"}},
   {DatasetTable::Checkpoint, "pair_tag_b", {"", "higher tag of each touching pair"}},
   {DatasetTable::Checkpoint, "pair_history", {"m", "tangential spring of each pair, from a's side [pair][xyz]"}},

@@ -443,6 +443,16 @@ sim::Checkpoint StoreReader::read_checkpoint(const std::string& group) const {
   c.wx = per_particle("wx"), c.wy = per_particle("wy"), c.wz = per_particle("wz");
   c.fx = per_particle("fx"), c.fy = per_particle("fy"), c.fz = per_particle("fz");
   c.tx = per_particle("tx"), c.ty = per_particle("ty"), c.tz = per_particle("tz");
+  if (const std::optional<AttributeValue> ids = h5::read_attribute(g.get(), "wall_ids")) {
+    const std::string* text = std::get_if<std::string>(&*ids);
+    if (!text) throw StoreError(m.where() + ": attribute '" + base + "/wall_ids' is not text");
+    std::string id;
+    for (char ch : *text) {
+      if (ch == ',') c.wall_ids.push_back(id), id.clear();
+      else id += ch;
+    }
+    c.wall_ids.push_back(id);
+  }
   c.wall_history = m.vec<double>(base + "/wall_history");
   if (n > 0 && c.wall_history.size() % (3 * static_cast<std::size_t>(n)) != 0)
     throw StoreError(m.where() + ": dataset '" + base + "/wall_history' has " + std::to_string(c.wall_history.size()) +

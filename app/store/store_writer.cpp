@@ -342,6 +342,12 @@ struct StoreWriter::Impl {
     h5::write_attribute(g.get(), {"spacetime_columns", sc.spacetime_columns});
     h5::write_attribute(g.get(), {"exits", sc.exits});
     h5::write_attribute(g.get(), {"frames", sc.frames});
+    // The walls the wall_history slots belong to (sim/walls/wall_list.h); absent = the flat silo's five.
+    if (!c.wall_ids.empty()) {
+      std::string ids;
+      for (const std::string& id : c.wall_ids) ids += (ids.empty() ? "" : ",") + id;
+      h5::write_fixed_string_attribute(g.get(), "wall_ids", ids);
+    }
     const int level = options.checkpoint_deflate_level;
     auto ints = [&](const char* n, const std::vector<std::int32_t>& v) {
       describe_dataset(h5::write_vector<std::int32_t>(g.get(), n, v, H5T_STD_I32LE, level).get(), DatasetTable::Checkpoint, n);

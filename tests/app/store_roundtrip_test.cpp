@@ -236,6 +236,18 @@ TEST(StoreRoundTrip, CheckpointRoundTripsAndIsReplaced) {
   EXPECT_EQ(attrs.at("exits"), AttributeValue(std::int64_t{0}));
 }
 
+// A hopper's checkpoint names its seven walls (sim/walls/wall_list.h): run.h5 keeps the names with
+// the histories.
+TEST(StoreRoundTrip, ACheckpointKeepsTheNamesOfItsWalls) {
+  ScratchDir dir;
+  sim::Checkpoint c = test::make_checkpoint(12, 4, 1, 3);
+  c.wall_ids = {"left", "right", "front", "back", "floor", "hopper_left", "hopper_right"};
+  c.wall_history.resize(12 * 7 * 3, 0.25);  // 7 slots x 3 components for 12 particles
+  { StoreWriter(dir.file("run.h5"), {}).write_checkpoint(c); }
+  EXPECT_EQ(test::checkpoint_difference(StoreReader(dir.file("run.h5")).read_checkpoint(), c), "");
+  // (the cache's binary file: HopperWall.AHoppersCheckpointNamesItsWallsAndContinuesBitForBit)
+}
+
 TEST(StoreRoundTrip, EmptyCheckpointRoundTrips) {
   ScratchDir dir;
   const sim::Checkpoint empty;

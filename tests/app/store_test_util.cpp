@@ -101,6 +101,7 @@ std::string checkpoint_difference(const sim::Checkpoint& a, const sim::Checkpoin
   if (a.pair_tag_a != b.pair_tag_a) return "pair_tag_a";
   if (a.pair_tag_b != b.pair_tag_b) return "pair_tag_b";
   if (a.exit_tag != b.exit_tag) return "exit_tag";
+  if (a.wall_ids != b.wall_ids) return "wall_ids";
   const std::pair<const char*, std::vector<double> sim::Checkpoint::*> reals[] = {
       {"radius", &sim::Checkpoint::radius}, {"x", &sim::Checkpoint::x},     {"y", &sim::Checkpoint::y},
       {"z", &sim::Checkpoint::z},           {"vx", &sim::Checkpoint::vx},   {"vy", &sim::Checkpoint::vy},

@@ -11,6 +11,7 @@ add_executable(sim_tests
   fidelity_ladder_test.cpp
   kernels_test.cpp
   settle_test.cpp
+  walls_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE silo_sim GTest::gtest_main)
 gtest_discover_tests(sim_tests PROPERTIES LABELS sim ENVIRONMENT "OMP_WAIT_POLICY=passive" DISCOVERY_TIMEOUT 60)

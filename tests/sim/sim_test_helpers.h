@@ -40,7 +40,7 @@ inline Engine make_engine(SimConfig cfg, const std::vector<Body>& bodies, bool o
     cp.vx.push_back(b.vx); cp.vy.push_back(b.vy); cp.vz.push_back(b.vz);
     cp.wx.push_back(b.wx); cp.wy.push_back(b.wy); cp.wz.push_back(b.wz);
     for (auto* f : {&cp.fx, &cp.fy, &cp.fz, &cp.tx, &cp.ty, &cp.tz}) f->push_back(0.0);
-    for (int s = 0; s < kWallSlots * 3; ++s) cp.wall_history.push_back(0.0);
+    for (int s = 0; s < kFlatSiloWallSlots * 3; ++s) cp.wall_history.push_back(0.0);
   }
   Engine e(cfg, cp);
   e.refresh_forces();

@@ -1,0 +1,59 @@
+// The silo's walls as data (issue 12): one list, built from the scene, that drives the forces, the
+// overlap and "outside" checks, the virial, the outline render draws, the open width analysis divides
+// φ by, and where particles may be created.
+//
+// History slots. Every wall has a slot in each particle's wall history (Particles::wall_h) and in the
+// checkpoint's [particle][slot][xyz] layout, named by the wall's id (Checkpoint::wall_ids). The flat
+// silo's five come first in the order they always had (left, right, front, back, floor), so its state
+// hashes and its checkpoints are those from before the list; a hopper's inclined walls follow.
+// The front and back walls have slots but no Wall object: they keep their vectorised loop.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/config.h"
+#include "sim/walls/wall.h"
+
+namespace silo::sim {
+
+inline constexpr int kSlotLeft = 0, kSlotRight = 1, kSlotFront = 2, kSlotBack = 3, kSlotFloor = 4;
+inline constexpr int kMaxWallSlots = 8;  // a byte of touch bits per particle (Particles::wall_touch)
+
+// The slot ids of the flat silo, the layout of checkpoints written before the ids were stored.
+std::vector<std::string> flat_silo_wall_ids();
+
+class WallList {
+ public:
+  explicit WallList(const SimConfig& cfg);
+
+  int slots() const { return static_cast<int>(slot_ids_.size()); }
+  const std::vector<std::string>& slot_ids() const { return slot_ids_; }
+  // The walls other than front and back, in the order their forces add, and each one's slot.
+  std::size_t size() const { return walls_.size(); }
+  const Wall& wall(std::size_t k) const { return *walls_[k]; }
+  int slot(std::size_t k) const { return slot_[k]; }
+  // Touch bits of those walls' slots (Particles::wall_touch).
+  std::uint8_t edge_bits() const { return edge_bits_; }
+
+  // Whether centre (x, y) lies within `reach` of any of those walls' surfaces.
+  bool within(double x, double y, double reach, bool plug_closed) const;
+  // The wall a centre is behind (signed distance < 0), or nullptr: outside the silo through it.
+  const Wall* behind(double x, double y, bool plug_closed) const;
+  // The box width minus what the walls take at height y, m (analysis's bin volume).
+  double open_width_m(double y) const;
+  // Every wall's outline, in slot order.
+  std::vector<Polyline> outline(bool plug_closed) const;
+  bool has_hopper() const { return hopper_height_m_ > 0; }
+  double hopper_height_m() const { return hopper_height_m_; }  // the wedge's top (its joints with the side walls)
+
+ private:
+  double width_m_ = 0;
+  double hopper_height_m_ = 0;
+  std::vector<std::shared_ptr<const Wall>> walls_;  // immutable: copies share them
+  std::vector<int> slot_;
+  std::vector<std::string> slot_ids_;
+  std::uint8_t edge_bits_ = 0;
+};
+
+}  // namespace silo::sim
