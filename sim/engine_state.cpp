@@ -55,7 +55,7 @@ double Engine::max_overlap_ratio() const {
 double Engine::wall_overlap_ratio(std::size_t i) const {
   const double R = p_.radius[i];
   double d = -1e300;
-  for (std::size_t w = 0; w < walls_.size(); ++w) d = std::max(d, R - walls_.wall(w).nearest(p_.x[i], p_.y[i], geom_.plug_closed).distance);
+  for (std::size_t w = 0; w < walls_.size(); ++w) d = std::max(d, R - walls_.nearest(w, p_.x[i], p_.y[i], geom_.plug_closed).distance);
   if (geom_.has_depth_walls) d = std::max({d, R - p_.z[i], R - (geom_.depth - p_.z[i])});
   return d / R;
 }
@@ -109,7 +109,7 @@ Snapshot Engine::snapshot() const {
     // Every wall's overlap, in slot order (the front and back walls at theirs).
     double deltas[kMaxWallSlots] = {};
     for (std::size_t w = 0; w < walls_.size(); ++w)
-      deltas[walls_.slot(w)] = R - walls_.wall(w).nearest(p_.x[i], p_.y[i], geom_.plug_closed).distance;
+      deltas[walls_.slot(w)] = R - walls_.nearest(w, p_.x[i], p_.y[i], geom_.plug_closed).distance;
     deltas[kSlotFront] = geom_.has_depth_walls ? R - p_.z[i] : 0.0;
     deltas[kSlotBack] = geom_.has_depth_walls ? R - (geom_.depth - p_.z[i]) : 0.0;
     for (int s = 0; s < walls_.slots(); ++s) {

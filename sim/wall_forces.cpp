@@ -153,7 +153,7 @@ void Engine::edge_wall_forces(int begin, int end) {
     double fx = 0, fy = 0, fz = 0, tx = 0, ty = 0, tz = 0;
     for (std::size_t w = 0; w < n_walls; ++w) {
       const int slot = walls_.slot(w);
-      const WallPoint np = walls_.wall(w).nearest(x, y, plug_closed);
+      const WallPoint np = walls_.nearest(w, x, y, plug_closed);
       const double delta = R - np.distance;
       const std::uint8_t bit = static_cast<std::uint8_t>(1u << slot);
       if (delta <= 0.0) {

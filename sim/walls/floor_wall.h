@@ -5,6 +5,8 @@
 // Above a hopper the floor is the plug alone (the wedge's walls end at the outlet's edges, and those
 // ends are the corners): across [x_left, x_right] while it is in, nothing once it is out.
 #pragma once
+#include <limits>
+
 #include "sim/walls/wall.h"
 
 namespace silo::sim {
@@ -16,14 +18,44 @@ class FloorWall final : public Wall {
   const std::string& id() const override { return id_; }
   // On the floor (or the plug) the nearest point is straight below; over the open outlet it is the
   // nearer edge; beyond the ends of a plug alone, the nearer end.
-  WallPoint nearest(double x, double y, bool plug_closed) const override;
+  WallPoint nearest(double x, double y, bool plug_closed) const override { return nearest_point(x, y, plug_closed); }
+  WallPoint nearest_point(double x, double y, bool plug_closed) const;  // the same, not virtual (inlined in the force loop)
   // The floor on both sides of the outlet (the plug is not drawn).
   std::vector<Polyline> outline(bool plug_closed) const override;
+  // The line y = 0 and below it (the floor goes on under the side walls; the corners and the plug lie on it).
+  std::array<double, 4> bounds() const override { return {-1e300, 1e300, -1e300, 0.0}; }
 
  private:
   std::string id_;
   double x_left_, x_right_, width_;
   bool plug_only_;
 };
+
+namespace floor_detail {
+// The nearest point is the corner (ex, 0): distance |p − e|, normal (p − e)/|p − e|.
+inline WallPoint corner(double ex, double x, double y) {
+  const double dx = x - ex;
+  const double d2 = dx * dx + y * y;
+  if (d2 <= 0.0) return {0.0, 0.0, 1.0};
+  const double d = __builtin_sqrt(d2);
+  return {d, dx / d, y / d};
+}
+}  // namespace floor_detail
+
+inline WallPoint FloorWall::nearest_point(double x, double y, bool plug_closed) const {
+  using floor_detail::corner;
+  if (plug_only_) {
+    // Out of the plug: the outlet is open down to the inclines' ends; below y = 0 on either side of it
+    // is the silo's floor slab (a centre there is outside, as under a flat silo's floor).
+    if (!plug_closed) {
+      if (y < 0.0 && (x < x_left_ || x > x_right_)) return {y, 0.0, 1.0};
+      return {std::numeric_limits<double>::infinity(), 0.0, 1.0};
+    }
+    if (x < x_left_ || x > x_right_) return corner(x < x_left_ ? x_left_ : x_right_, x, y);
+    return {y, 0.0, 1.0};
+  }
+  if (plug_closed || x <= x_left_ || x >= x_right_) return {y, 0.0, 1.0};
+  return corner((x - x_left_ < x_right_ - x) ? x_left_ : x_right_, x, y);
+}
 
 }  // namespace silo::sim

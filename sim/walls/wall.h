@@ -13,6 +13,7 @@
 // A new wall type is a class here (one header and its .cpp in sim/walls/) and the scene keys that
 // place it (sim/walls/wall_list.cpp builds the list from the scene; app/scene_keys.cpp names keys).
 #pragma once
+#include <array>
 #include <string>
 #include <utility>
 #include <vector>
@@ -37,6 +38,9 @@ class Wall {
   virtual WallPoint nearest(double x, double y, bool plug_closed) const = 0;
   // The wall as drawn, in the x–y plane (render's outline).
   virtual std::vector<Polyline> outline(bool plug_closed) const = 0;
+  // A box holding the wall's surface (x0, x1, y0, y1; infinite for a plane): a centre farther than
+  // `reach` from it is farther than `reach` from the wall (the cheap test before nearest()).
+  virtual std::array<double, 4> bounds() const = 0;
   // The x-interval [x0, x1] of height y that the wall takes from the box [0, W] (nothing: x0 ≥ x1),
   // for the open width that analysis divides φ by and for the particle creation.
   virtual std::pair<double, double> blocked_at(double y) const { return {0.0, 0.0}; }

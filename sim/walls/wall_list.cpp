@@ -27,6 +27,11 @@ WallList::WallList(const SimConfig& cfg) : width_m_(cfg.width_m) {
     if (slot >= static_cast<int>(slot_ids_.size())) slot_ids_.push_back(w->id());
     slot_.push_back(slot);
     edge_bits_ |= static_cast<std::uint8_t>(1u << slot);
+    bounds_.push_back(w->bounds());
+    kind_.push_back(dynamic_cast<const PlaneWall*>(w.get())     ? Kind::Plane
+                    : dynamic_cast<const FloorWall*>(w.get())   ? Kind::Floor
+                    : dynamic_cast<const SegmentWall*>(w.get()) ? Kind::Segment
+                                                                 : Kind::Other);
     walls_.push_back(std::move(w));
   };
   add(std::make_shared<PlaneWall>("left", 0.0, 0.0, 1.0, 0.0, side_bottom, H), kSlotLeft);
@@ -44,14 +49,17 @@ WallList::WallList(const SimConfig& cfg) : width_m_(cfg.width_m) {
 }
 
 bool WallList::within(double x, double y, double reach, bool plug_closed) const {
-  for (const auto& w : walls_)
-    if (w->nearest(x, y, plug_closed).distance < reach) return true;
+  for (std::size_t k = 0; k < walls_.size(); ++k) {
+    const std::array<double, 4>& b = bounds_[k];
+    if (x < b[0] - reach || x > b[1] + reach || y < b[2] - reach || y > b[3] + reach) continue;  // far from it
+    if (nearest(k, x, y, plug_closed).distance < reach) return true;
+  }
   return false;
 }
 
 const Wall* WallList::behind(double x, double y, bool plug_closed) const {
-  for (const auto& w : walls_)
-    if (w->nearest(x, y, plug_closed).distance < 0.0) return w.get();
+  for (std::size_t k = 0; k < walls_.size(); ++k)
+    if (nearest(k, x, y, plug_closed).distance < 0.0) return walls_[k].get();
   return nullptr;
 }
 

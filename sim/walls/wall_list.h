@@ -13,6 +13,9 @@
 #include <vector>
 
 #include "sim/config.h"
+#include "sim/walls/floor_wall.h"
+#include "sim/walls/plane_wall.h"
+#include "sim/walls/segment_wall.h"
 #include "sim/walls/wall.h"
 
 namespace silo::sim {
@@ -36,6 +39,10 @@ class WallList {
   // Touch bits of those walls' slots (Particles::wall_touch).
   std::uint8_t edge_bits() const { return edge_bits_; }
 
+  // Wall k's nearest point to centre (x, y): the built-in kinds without a virtual call (the force loop
+  // and the checks call this for every candidate), any other kind through Wall::nearest.
+  WallPoint nearest(std::size_t k, double x, double y, bool plug_closed) const;
+
   // Whether centre (x, y) lies within `reach` of any of those walls' surfaces.
   bool within(double x, double y, double reach, bool plug_closed) const;
   // The wall a centre is behind (signed distance < 0), or nullptr: outside the silo through it.
@@ -50,10 +57,23 @@ class WallList {
  private:
   double width_m_ = 0;
   double hopper_height_m_ = 0;
-  std::vector<std::shared_ptr<const Wall>> walls_;  // immutable: copies share them
+  std::vector<std::shared_ptr<const Wall>> walls_;
+  std::vector<std::array<double, 4>> bounds_;  // each wall's bounds(), for within()'s cheap test
+  enum class Kind : std::uint8_t { Plane, Floor, Segment, Other };
+  std::vector<Kind> kind_;  // immutable: copies share them
   std::vector<int> slot_;
   std::vector<std::string> slot_ids_;
   std::uint8_t edge_bits_ = 0;
 };
+
+inline WallPoint WallList::nearest(std::size_t k, double x, double y, bool plug_closed) const {
+  const Wall* w = walls_[k].get();
+  switch (kind_[k]) {
+    case Kind::Plane: return static_cast<const PlaneWall*>(w)->nearest_point(x, y);
+    case Kind::Floor: return static_cast<const FloorWall*>(w)->nearest_point(x, y, plug_closed);
+    case Kind::Segment: return static_cast<const SegmentWall*>(w)->nearest_point(x, y);
+    default: return w->nearest(x, y, plug_closed);
+  }
+}
 
 }  // namespace silo::sim
