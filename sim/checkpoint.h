@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/particles.h"
+
 namespace silo::sim {
 
 struct Checkpoint {
@@ -30,5 +32,21 @@ struct Checkpoint {
 
   int wall_slots() const { return wall_ids.empty() ? 5 : static_cast<int>(wall_ids.size()); }
 };
+
+// The one list of a checkpoint's per-particle real fields, in file order (issue 12): the engine that
+// writes and reads them (with the Particles array each one is, particles.h), the cache file
+// (checkpoint_io.cpp), the checks (checkpoint_check.cpp) and run.h5's store (app/store) all walk it.
+struct CheckpointParticleField {
+  const char* name;                          // the dataset's name in run.h5's /checkpoint
+  std::vector<double> Checkpoint::*member;
+  std::vector<double> Particles::*particles;  // the engine's array it is
+};
+#define SILO_CHECKPOINT_FIELD(f) {#f, &Checkpoint::f, &Particles::f}
+inline constexpr CheckpointParticleField kCheckpointParticleFields[] = {
+    SILO_CHECKPOINT_FIELD(radius), SILO_CHECKPOINT_FIELD(x),  SILO_CHECKPOINT_FIELD(y),  SILO_CHECKPOINT_FIELD(z),
+    SILO_CHECKPOINT_FIELD(vx),     SILO_CHECKPOINT_FIELD(vy), SILO_CHECKPOINT_FIELD(vz), SILO_CHECKPOINT_FIELD(wx),
+    SILO_CHECKPOINT_FIELD(wy),     SILO_CHECKPOINT_FIELD(wz), SILO_CHECKPOINT_FIELD(fx), SILO_CHECKPOINT_FIELD(fy),
+    SILO_CHECKPOINT_FIELD(fz),     SILO_CHECKPOINT_FIELD(tx), SILO_CHECKPOINT_FIELD(ty), SILO_CHECKPOINT_FIELD(tz)};
+#undef SILO_CHECKPOINT_FIELD
 
 }  // namespace silo::sim

@@ -24,15 +24,10 @@ std::string checkpoint_problem(const Checkpoint& c, const SimConfig& cfg) {
   const std::size_t n = c.tag.size();
   const long long N = static_cast<long long>(n);
   // Sizes.
-  const struct {
-    const char* name;
-    std::size_t size;
-  } per_particle[] = {{"radius", c.radius.size()}, {"x", c.x.size()},   {"y", c.y.size()},   {"z", c.z.size()},
-                      {"vx", c.vx.size()},         {"vy", c.vy.size()}, {"vz", c.vz.size()}, {"wx", c.wx.size()},
-                      {"wy", c.wy.size()},         {"wz", c.wz.size()}, {"fx", c.fx.size()}, {"fy", c.fy.size()},
-                      {"fz", c.fz.size()},         {"tx", c.tx.size()}, {"ty", c.ty.size()}, {"tz", c.tz.size()}};
-  for (const auto& a : per_particle)
-    if (a.size != n) return std::string("checkpoint: ") + a.name + say(" holds %lld values for %lld particles", static_cast<long long>(a.size), N);
+  for (const CheckpointParticleField& field : kCheckpointParticleFields) {
+    const std::size_t size = (c.*field.member).size();
+    if (size != n) return std::string("checkpoint: ") + field.name + say(" holds %lld values for %lld particles", static_cast<long long>(size), N);
+  }
   const int slots = c.wall_slots();
   if (slots > kMaxWallSlots) return say("checkpoint: %lld walls named, at most %lld", slots, kMaxWallSlots);
   if (c.wall_history.size() != n * slots * 3)
@@ -90,10 +85,9 @@ std::string checkpoint_problem(const Checkpoint& c, const SimConfig& cfg) {
                                           std::sqrt(2 * kEarthGravity * cfg.gravity_g * 10 * (cfg.height_m + d)));
   for (std::size_t k = 0; k < n; ++k) {
     const long long t = c.tag[k];
-    const double v[] = {c.radius[k], c.x[k], c.y[k], c.z[k], c.vx[k], c.vy[k], c.vz[k], c.wx[k], c.wy[k], c.wz[k],
-                        c.fx[k],     c.fy[k], c.fz[k], c.tx[k], c.ty[k], c.tz[k]};
-    for (double x : v)
-      if (!std::isfinite(x)) return say("checkpoint: particle tag %lld has a non-finite value (NaN or infinity)", t);
+    for (const CheckpointParticleField& field : kCheckpointParticleFields)
+      if (!std::isfinite((c.*field.member)[k]))
+        return say("checkpoint: particle tag %lld has a non-finite value (NaN or infinity)", t) + " in " + field.name;
     for (int i = 0; i < slots * 3; ++i)
       if (!std::isfinite(c.wall_history[k * slots * 3 + i])) return say("checkpoint: particle tag %lld has a non-finite wall history", t);
     if (!(c.radius[k] > 0)) return say("checkpoint: particle tag %lld has radius %g m", t, 0, c.radius[k]);

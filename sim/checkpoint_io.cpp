@@ -37,8 +37,9 @@ bool get_vec(std::istream& f, std::vector<T>& v, std::uint64_t file_size) {
 
 template <class F>
 void each_vector(Checkpoint& c, F&& f) {
-  f(c.tag); f(c.radius); f(c.x); f(c.y); f(c.z); f(c.vx); f(c.vy); f(c.vz); f(c.wx); f(c.wy); f(c.wz);
-  f(c.fx); f(c.fy); f(c.fz); f(c.tx); f(c.ty); f(c.tz); f(c.wall_history);
+  f(c.tag);
+  for (const CheckpointParticleField& field : kCheckpointParticleFields) f(c.*field.member);
+  f(c.wall_history);
   f(c.pair_tag_a); f(c.pair_tag_b); f(c.pair_history); f(c.exit_tag); f(c.exit_time_s);
 }
 

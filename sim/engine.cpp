@@ -66,13 +66,8 @@ Engine::Engine(const SimConfig& cfg, const Checkpoint& cp) : cfg_(cfg) {
   p_.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     p_.tag[k] = cp.tag[k];
-    p_.radius[k] = cp.radius[k];
+    for (const CheckpointParticleField& field : kCheckpointParticleFields) (p_.*field.particles)[k] = (cp.*field.member)[k];
     p_.mass[k] = cfg_.density_kg_per_m3 * 4.0 / 3.0 * M_PI * std::pow(cp.radius[k], 3);
-    p_.x[k] = cp.x[k]; p_.y[k] = cp.y[k]; p_.z[k] = cp.z[k];
-    p_.vx[k] = cp.vx[k]; p_.vy[k] = cp.vy[k]; p_.vz[k] = cp.vz[k];
-    p_.wx[k] = cp.wx[k]; p_.wy[k] = cp.wy[k]; p_.wz[k] = cp.wz[k];
-    p_.fx[k] = cp.fx[k]; p_.fy[k] = cp.fy[k]; p_.fz[k] = cp.fz[k];
-    p_.tx[k] = cp.tx[k]; p_.ty[k] = cp.ty[k]; p_.tz[k] = cp.tz[k];
     max_tag_ = std::max(max_tag_, cp.tag[k] + 1);
   }
   // Wall histories by wall id: the checkpoint's slot s goes to the engine's slot of the same wall

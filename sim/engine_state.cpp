@@ -148,12 +148,7 @@ Checkpoint Engine::checkpoint() const {
   for (std::int32_t i : idx) {
     if (i < 0) continue;
     c.tag.push_back(p_.tag[i]);
-    c.radius.push_back(p_.radius[i]);
-    c.x.push_back(p_.x[i]); c.y.push_back(p_.y[i]); c.z.push_back(p_.z[i]);
-    c.vx.push_back(p_.vx[i]); c.vy.push_back(p_.vy[i]); c.vz.push_back(p_.vz[i]);
-    c.wx.push_back(p_.wx[i]); c.wy.push_back(p_.wy[i]); c.wz.push_back(p_.wz[i]);
-    c.fx.push_back(p_.fx[i]); c.fy.push_back(p_.fy[i]); c.fz.push_back(p_.fz[i]);
-    c.tx.push_back(p_.tx[i]); c.ty.push_back(p_.ty[i]); c.tz.push_back(p_.tz[i]);
+    for (const CheckpointParticleField& field : kCheckpointParticleFields) (c.*field.member).push_back((p_.*field.particles)[i]);
     double h[3 * kMaxWallSlots];
     p_.wall_history_of(i, h);
     c.wall_history.insert(c.wall_history.end(), h, h + p_.wall_h.size());

@@ -437,12 +437,7 @@ sim::Checkpoint StoreReader::read_checkpoint(const std::string& group) const {
   c.tag = m.vec<std::int32_t>(base + "/tag");
   const long long n = static_cast<long long>(c.tag.size());
   auto per_particle = [&](const char* field) { return m.vec<double>(base + "/" + field, n); };
-  c.radius = per_particle("radius");
-  c.x = per_particle("x"), c.y = per_particle("y"), c.z = per_particle("z");
-  c.vx = per_particle("vx"), c.vy = per_particle("vy"), c.vz = per_particle("vz");
-  c.wx = per_particle("wx"), c.wy = per_particle("wy"), c.wz = per_particle("wz");
-  c.fx = per_particle("fx"), c.fy = per_particle("fy"), c.fz = per_particle("fz");
-  c.tx = per_particle("tx"), c.ty = per_particle("ty"), c.tz = per_particle("tz");
+  for (const sim::CheckpointParticleField& field : sim::kCheckpointParticleFields) c.*field.member = per_particle(field.name);
   if (const std::optional<AttributeValue> ids = h5::read_attribute(g.get(), "wall_ids")) {
     const std::string* text = std::get_if<std::string>(&*ids);
     if (!text) throw StoreError(m.where() + ": attribute '" + base + "/wall_ids' is not text");

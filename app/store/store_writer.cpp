@@ -356,12 +356,7 @@ struct StoreWriter::Impl {
       describe_dataset(h5::write_vector<double>(g.get(), n, v, H5T_IEEE_F64LE, level).get(), DatasetTable::Checkpoint, n);
     };
     ints("tag", c.tag);
-    reals("radius", c.radius);
-    reals("x", c.x), reals("y", c.y), reals("z", c.z);
-    reals("vx", c.vx), reals("vy", c.vy), reals("vz", c.vz);
-    reals("wx", c.wx), reals("wy", c.wy), reals("wz", c.wz);
-    reals("fx", c.fx), reals("fy", c.fy), reals("fz", c.fz);
-    reals("tx", c.tx), reals("ty", c.ty), reals("tz", c.tz);
+    for (const sim::CheckpointParticleField& field : sim::kCheckpointParticleFields) reals(field.name, c.*field.member);
     reals("wall_history", c.wall_history);
     ints("pair_tag_a", c.pair_tag_a);
     ints("pair_tag_b", c.pair_tag_b);

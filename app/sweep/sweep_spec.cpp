@@ -19,6 +19,15 @@ std::runtime_error bad(const std::string& file, const std::string& what) {
   return std::runtime_error(file + ": " + what + " (docs/sweep.md lists the form)");
 }
 
+// A range's values rounded to 12 significant digits: 1e4 * 1000^(1/3) is 99999.99999999999 in
+// floating point, a scene that differs from E = 1e5 in its last bit (its own settled packing, and
+// another realisation of the same physics); rounded, it is 1e5, the value a person means.
+double round_to_12_digits(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.12g", v);
+  return std::strtod(b, nullptr);
+}
+
 std::string number_text(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%.6g", v);
@@ -91,12 +100,12 @@ SweepSpec read_sweep(const std::string& path) {
       if (x.size() != 3 || !(x[0] > 0) || !(x[1] > 0) || x[2] < 1 || x[2] != std::floor(x[2]))
         throw bad(path, "axis " + ax.key + ": log_range = [from > 0, to > 0, count ≥ 1]");
       const int n = static_cast<int>(x[2]);
-      for (int i = 0; i < n; ++i) ax.values.push_back(n == 1 ? x[0] : x[0] * std::pow(x[1] / x[0], double(i) / (n - 1)));
+      for (int i = 0; i < n; ++i) ax.values.push_back(n == 1 ? x[0] : round_to_12_digits(x[0] * std::pow(x[1] / x[0], double(i) / (n - 1))));
     } else if (const auto* r = (*a)["range"].as_array()) {
       const auto x = numbers(*r, path, "axis " + ax.key + " range");
       if (x.size() != 3 || x[2] < 1 || x[2] != std::floor(x[2])) throw bad(path, "axis " + ax.key + ": range = [from, to, count ≥ 1]");
       const int n = static_cast<int>(x[2]);
-      for (int i = 0; i < n; ++i) ax.values.push_back(n == 1 ? x[0] : x[0] + (x[1] - x[0]) * i / (n - 1));
+      for (int i = 0; i < n; ++i) ax.values.push_back(n == 1 ? x[0] : round_to_12_digits(x[0] + (x[1] - x[0]) * i / (n - 1)));
     } else {
       throw bad(path, "axis " + ax.key + ": give values, log_range or range");
     }

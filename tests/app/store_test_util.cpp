@@ -80,9 +80,7 @@ sim::Checkpoint make_checkpoint(std::size_t n, std::size_t pairs, std::size_t ex
   c.rng_state = std::numeric_limits<std::uint64_t>::max() - seed;  // needs the full unsigned range
   c.tag = awkward_ints(n, seed);
   std::uint64_t k = seed * 100;
-  for (std::vector<double>* v : {&c.radius, &c.x, &c.y, &c.z, &c.vx, &c.vy, &c.vz, &c.wx, &c.wy, &c.wz, &c.fx, &c.fy,
-                                 &c.fz, &c.tx, &c.ty, &c.tz})
-    *v = awkward_doubles(n, ++k);
+  for (const sim::CheckpointParticleField& field : sim::kCheckpointParticleFields) c.*field.member = awkward_doubles(n, ++k);
   c.wall_history = awkward_doubles(n * 5 * 3, ++k);
   c.pair_tag_a = awkward_ints(pairs, ++k);
   c.pair_tag_b = awkward_ints(pairs, ++k);
@@ -102,14 +100,11 @@ std::string checkpoint_difference(const sim::Checkpoint& a, const sim::Checkpoin
   if (a.pair_tag_b != b.pair_tag_b) return "pair_tag_b";
   if (a.exit_tag != b.exit_tag) return "exit_tag";
   if (a.wall_ids != b.wall_ids) return "wall_ids";
+  for (const sim::CheckpointParticleField& field : sim::kCheckpointParticleFields)
+    if (!bitwise_equal(a.*field.member, b.*field.member)) return field.name;
   const std::pair<const char*, std::vector<double> sim::Checkpoint::*> reals[] = {
-      {"radius", &sim::Checkpoint::radius}, {"x", &sim::Checkpoint::x},     {"y", &sim::Checkpoint::y},
-      {"z", &sim::Checkpoint::z},           {"vx", &sim::Checkpoint::vx},   {"vy", &sim::Checkpoint::vy},
-      {"vz", &sim::Checkpoint::vz},         {"wx", &sim::Checkpoint::wx},   {"wy", &sim::Checkpoint::wy},
-      {"wz", &sim::Checkpoint::wz},         {"fx", &sim::Checkpoint::fx},   {"fy", &sim::Checkpoint::fy},
-      {"fz", &sim::Checkpoint::fz},         {"tx", &sim::Checkpoint::tx},   {"ty", &sim::Checkpoint::ty},
-      {"tz", &sim::Checkpoint::tz},         {"wall_history", &sim::Checkpoint::wall_history},
-      {"pair_history", &sim::Checkpoint::pair_history}, {"exit_time_s", &sim::Checkpoint::exit_time_s}};
+      {"wall_history", &sim::Checkpoint::wall_history}, {"pair_history", &sim::Checkpoint::pair_history},
+      {"exit_time_s", &sim::Checkpoint::exit_time_s}};
   for (const auto& [name, member] : reals)
     if (!bitwise_equal(a.*member, b.*member)) return name;
   return "";

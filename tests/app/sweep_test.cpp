@@ -48,6 +48,10 @@ range = [6, 10, 3]
   EXPECT_EQ(spec.replicas, 3);
   ASSERT_EQ(spec.axes.size(), 3u);
   EXPECT_NEAR(spec.axes[1].values[1], 1e5, 1e-6);  // evenly in log
+  // The paper sweep's E axis: exactly the decades (unrounded, 1e4 * 1000^(1/3) = 99999.99999999999, a
+  // scene with its own packing that a label "E=100000" does not tell apart).
+  const std::string g = write_file(dir, "decades.toml", "[sweep]\n[[axis]]\nkey = \"E\"\nlog_range = [1e4, 1e7, 4]\n");
+  EXPECT_EQ(read_sweep(g).axes[0].values, (std::vector<double>{1e4, 1e5, 1e6, 1e7}));
   EXPECT_NEAR(spec.axes[2].values[1], 8.0, 1e-12);  // evenly
   const auto pts = sweep_points(spec);
   ASSERT_EQ(pts.size(), 18u);

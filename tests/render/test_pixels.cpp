@@ -11,6 +11,7 @@
 #include "render/frame_renderer.h"
 #include "render/offscreen_context.h"
 #include "render/scene_drawer.h"
+#include "sim/config.h"
 
 using namespace silo::render;
 
@@ -232,4 +233,44 @@ TEST(Pixels, CpuOverlayPutsEveryMarkWhereVtkDoes) {
   EXPECT_LT(ink_matched_within(shifted, vtk, base, 2), 0.7);
   // Away from the marks the two are the same picture.
   EXPECT_LT(share_differing(cpu, vtk), 0.06);
+}
+
+// The walls are drawn from the scene's wall list (sim/walls/): a hopper's inclined walls run from the
+// outlet's edges up to the side walls, and its floor beside the outlet is gone; the flat silo keeps the
+// four segments it always had.
+TEST(Pixels, AHoppersInclinedWallsAreDrawnWhereTheyAre) {
+  silo::sim::SimConfig cfg;
+  cfg.width_m = 20;
+  cfg.height_m = 60;
+  cfg.outlet_width_m = 4;
+  FrameInput flat = silo_with_particles();
+  flat.set_scene(cfg);
+  ASSERT_EQ(flat.wall_segments_m.size(), 4u);
+  EXPECT_EQ(flat.wall_segments_m[2], (std::array<double, 4>{0, 0, 8, 0}));  // the floor left of the outlet
+  cfg.hopper_half_angle_deg = 30;
+  FrameInput in = silo_with_particles();
+  in.x_m = {10.0};
+  in.y_m = {30.0};
+  in.vy_m_per_s = {0.0};
+  in.radius_m = {1.0};
+  in.set_scene(cfg);
+  const double h = 8.0 / std::tan(M_PI / 6);
+  ASSERT_EQ(in.wall_segments_m.size(), 4u);  // two side walls from h up, two inclines, no floor
+  EXPECT_NEAR(in.wall_segments_m[0][1], h, 1e-9);
+  EXPECT_EQ(in.wall_segments_m[2], (std::array<double, 4>{8, 0, 0, h}));
+  FrameRenderer r(640, 360);
+  RgbImage img;
+  const Layout L = r.render(in, &img);
+  // Dark ink within 2 px of the left incline's midpoint (4, h/2), and of the right one's (16, h/2).
+  for (const double x : {4.0, 16.0}) {
+    double px, py;
+    ASSERT_TRUE(L.silo.to_pixel(x, 0.5 * h, &px, &py));
+    int dark = 0;
+    for (int dx = -2; dx <= 2; ++dx)
+      for (int dy = -2; dy <= 2; ++dy) {
+        const std::uint8_t* p = pixel(img, px + dx, py + dy);
+        dark += p[0] < 90 && p[1] < 90 && p[2] < 90;
+      }
+    EXPECT_GT(dark, 0) << "no wall drawn at x = " << x;
+  }
 }
