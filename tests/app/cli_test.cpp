@@ -149,3 +149,17 @@ TEST(Cli, BenchReportsThroughputAndPhases) {
 }
 
 }  // namespace
+
+// The hopper scene runs end to end as the README says (issue 12), smaller: its spheres settle in the
+// wedge, leave through the outlet, and none is reported outside the walls.
+TEST(Cli, TheHopperSceneRunsAndDrains) {
+  const std::string out = fresh_dir("cli-hopper");
+  const Result r = run_silo("run " + std::string(SILO_SOURCE_DIR) + "/assets/scenes/hopper.toml --set particles.count=800 --set silo.height_m=80 "
+                            "--set protocol.drain_time_s=1.5 --no-render --quiet --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const nlohmann::json j = nlohmann::json::parse(std::ifstream(out + "/summary.json"));
+  EXPECT_EQ(j["status"], "completed");
+  EXPECT_EQ(j["scene"]["silo.hopper_half_angle_deg"], 30.0);
+  EXPECT_GT(j["particles_discharged"].get<int>(), 20);
+  EXPECT_LT(j["max_overlap_ratio"].get<double>(), 0.3);
+}

@@ -60,5 +60,14 @@ TEST(GoldenHash, HardStiffTwentyG) {
   EXPECT_EQ(h.flowed, 0x848f3e312eb427fdull);
 }
 
+// The hopper (issue 12: the first scene of the wall list that the flat silo does not have), 600 spheres
+// in a silo 60 m high: the inclined walls and their corners pinned from their first commit.
+TEST(GoldenHash, Hopper) {
+  const Hashes h = run_scene("assets/scenes/hopper.toml",
+                             {"particles.count=600", "silo.height_m=60", "protocol.settle_max_time_s=0.3", "protocol.settle_extension=0"}, 400);
+  EXPECT_EQ(h.settled, 0x1b2218fe1d0e0e1eull);
+  EXPECT_EQ(h.flowed, 0xe61ef46d171a707full);
+}
+
 }  // namespace
 }  // namespace silo::app
