@@ -82,6 +82,11 @@ void write_summary(OutputDir& out, const RunRecord& r) {
   j["derived"] = analysis::to_json(analysis::derived(s.sim));
   j["spacetime_sample_interval_s"] = r.sample_interval_s;
   j["waves"] = analysis::to_json(r.waves.flow);
+  // What the errors cover (issue 11): the estimators within this run's one flow history. Other packings
+  // of the same scene scatter more (docs/analysis.md, "Six packings at E = 1e5"); replicas measure it.
+  j["waves"]["error_scope"] =
+      "this run's estimators, within its one flow history; other packings of the scene scatter more (13 % in c on the paper "
+      "scene at E = 1e5 over 6 packings, docs/analysis.md): silo run --replicas N reports the spread";
   j["waves_static"] = analysis::to_json(r.waves.static_front);
   j["frames_drawn"] = r.frames_drawn;
   if (std::find(r.outputs.begin(), r.outputs.end(), "movie.mp4") != r.outputs.end())
@@ -157,6 +162,8 @@ void print_run_summary(const RunRecord& r, const std::string& dir, bool quiet) {
                                 : ("unresolved (" + r.discharge.reason + ")").c_str());
   std::printf("  flow waves: speed %s; frequency %s; wavelength %s\n", m(r.waves.flow.speed_m_per_s, "m/s").c_str(),
               m(r.waves.flow.frequency_hz, "Hz").c_str(), m(r.waves.flow.wavelength_m, "m").c_str());
+  if (r.waves.flow.speed_m_per_s.resolved)
+    std::printf("    (errors within this run; other packings of the scene scatter more: --replicas N gives the spread)\n");
   std::printf("  static front: %d fronts; speed %s; opening front (first arrivals) %s\n", r.waves.static_front.n_fronts,
               m(r.waves.static_front.speed_m_per_s, "m/s").c_str(),
               m(r.waves.static_front.first_arrival_speed_m_per_s, "m/s").c_str());

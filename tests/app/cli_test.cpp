@@ -32,6 +32,7 @@ TEST(Cli, RunWritesSummaryWithMeasurements) {
   EXPECT_GT(j["max_overlap_ratio"].get<double>(), 0.0);
   EXPECT_TRUE(j.contains("discharge"));
   EXPECT_TRUE(j.contains("waves"));
+  EXPECT_NE(j["waves"]["error_scope"].get<std::string>().find("--replicas"), std::string::npos);  // what the errors cover
   EXPECT_TRUE(j["derived"].contains("gamma"));
   // Which program made it: the version and the commit (12 hex digits, or "unknown" outside git).
   EXPECT_FALSE(j["silo_version"].get<std::string>().empty());
