@@ -15,8 +15,7 @@ namespace silo::app {
 inline int sample_every_steps(const Scene& s) {
   double interval = s.output.sample_interval_s;
   if (interval <= 0) {
-    const double c0 = std::sqrt(s.sim.youngs_modulus_pa / s.sim.density_kg_per_m3);
-    interval = analysis::recommended_sample_interval_s(c0, s.output.bin_height_m, s.sim.dt_s);
+    interval = analysis::recommended_sample_interval_s(analysis::derived(s.sim).c0_m_per_s, s.output.bin_height_m, s.sim.dt_s);
   }
   return std::max(1, static_cast<int>(std::lround(interval / s.sim.dt_s)));
 }
