@@ -277,7 +277,13 @@ std::string sweep_report_markdown(const nlohmann::json& table, const SweepFits& 
   o << "From `" << sw.value("file", std::string("?")) << "`: " << fits.points.size() << " points x " << sw.value("replicas", 0)
     << " replicas, status `" << table.value("status", std::string("?")) << "`, silo " << table.value("silo_version", std::string("?"))
     << " (" << table.value("silo_commit", std::string("?")) << "). Each point's value is the mean over the replicas that resolved it; "
-       "its error is their spread (sample standard deviation) with two or more, else the single run's own error.\n\n";
+       "its error is their spread (sample standard deviation) with two or more, else the single run's own error, and at "
+       "least the replicas' relative spread pooled over the replicated points: a single run's error covers one flow "
+       "history, not the scatter between packings (c "
+    << (fits.pooled_c_points ? fmt(100 * fits.pooled_c, 2) + " % over " + std::to_string(fits.pooled_c_points) + " points" : std::string("not pooled"))
+    << ", f " << (fits.pooled_f_points ? fmt(100 * fits.pooled_f, 2) + " % over " + std::to_string(fits.pooled_f_points) + " points" : std::string("not pooled"))
+    << ", discharge " << (fits.pooled_w_points ? fmt(100 * fits.pooled_w, 2) + " % over " + std::to_string(fits.pooled_w_points) + " points" : std::string("not pooled"))
+    << ").\n\n";
   o << "## The claims\n\n| the paper | silo | measured |\n|---|---|---|\n";
   for (const auto& c : fits.claims) o << "| " << c.claim << " | **" << c.verdict << "** | " << c.measured << " |\n";
   auto fit_line = [&](const char* what, const analysis::PowerLawFit& f) {

@@ -107,9 +107,33 @@ std::vector<SweepPointValues> sweep_point_values(const nlohmann::json& table) {
   return out;
 }
 
+namespace {
+// sqrt(Σ (n_i − 1) (s_i/m_i)² / Σ (n_i − 1)) over the points whose quantity has n ≥ 2 replicas; the
+// points with one replica then get err = max(own, pooled · mean).
+void pool_and_floor(std::vector<SweepPointValues>& points, double SweepPointValues::*mean, double SweepPointValues::*err,
+                    int SweepPointValues::*n, double& pooled, int& pooled_points) {
+  double num = 0, den = 0;
+  pooled_points = 0;
+  for (const SweepPointValues& p : points)
+    if (p.*n >= 2 && std::isfinite(p.*err) && std::abs(p.*mean) > 0) {
+      const double rel = p.*err / std::abs(p.*mean);
+      num += (p.*n - 1) * rel * rel;
+      den += p.*n - 1;
+      ++pooled_points;
+    }
+  pooled = den > 0 ? std::sqrt(num / den) : kNaN;
+  if (!(den > 0)) return;
+  for (SweepPointValues& p : points)
+    if (p.*n == 1 && std::isfinite(p.*mean)) p.*err = std::max(std::isfinite(p.*err) ? p.*err : 0.0, pooled * std::abs(p.*mean));
+}
+}  // namespace
+
 SweepFits fit_sweep(const nlohmann::json& table) {
   SweepFits s;
   s.points = sweep_point_values(table);
+  pool_and_floor(s.points, &SweepPointValues::c, &SweepPointValues::c_err, &SweepPointValues::c_n, s.pooled_c, s.pooled_c_points);
+  pool_and_floor(s.points, &SweepPointValues::f, &SweepPointValues::f_err, &SweepPointValues::f_n, s.pooled_f, s.pooled_f_points);
+  pool_and_floor(s.points, &SweepPointValues::w, &SweepPointValues::w_err, &SweepPointValues::w_n, s.pooled_w, s.pooled_w_points);
   const auto& P = s.points;
   std::vector<double> gam, c, ce, f, fe, vg_c0, c_c0, c_c0_e;
   for (const auto& p : P) {

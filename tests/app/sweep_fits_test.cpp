@@ -102,6 +102,27 @@ TEST(SweepFits, TheLargestGammaDeviationIsFound) {
   EXPECT_NE(c.measured.find("-30 %"), std::string::npos) << c.measured;
 }
 
+// A point run once carries at least the replicas' relative spread pooled over the replicated points: a
+// single run's own error (2 % here) covers one flow history, not the scatter between packings (10 %).
+TEST(SweepFits, APointRunOnceCarriesThePooledReplicaSpread) {
+  nlohmann::json t = synthetic_table();
+  for (std::size_t k = 0; k < t["points"].size(); ++k) {
+    nlohmann::json& c = t["points"][k]["means"]["wave_speed_m_per_s"];
+    if (k % 4 == 0) {
+      c["n"] = 1;
+      c["spread"] = nullptr;
+    } else {
+      c["spread"] = 0.1 * c["mean"].get<double>();
+    }
+  }
+  const SweepFits f = fit_sweep(t);
+  EXPECT_NEAR(f.pooled_c, 0.1, 1e-9);
+  EXPECT_EQ(f.pooled_c_points, 24);
+  EXPECT_NEAR(f.points[0].c_err, 0.1 * f.points[0].c, 1e-9 * f.points[0].c);  // not its own 2 %
+  EXPECT_NEAR(f.points[1].c_err, 0.1 * f.points[1].c, 1e-9 * f.points[1].c);  // its replicas' spread
+  EXPECT_NEAR(f.pooled_f, 0.01, 1e-9);  // the frequency's replicas spread 1 %
+}
+
 TEST(SweepFigures, SevenFiguresAndAReportThatNamesThem) {
   const fs::path dir = fs::temp_directory_path() / "silo-sweep-figures-test";
   fs::remove_all(dir);
