@@ -279,7 +279,7 @@ std::string sweep_report_markdown(const nlohmann::json& table, const SweepFits& 
     << " (" << table.value("silo_commit", std::string("?")) << "). Each point's value is the mean over the replicas that resolved it; "
        "its error is their spread (sample standard deviation) with two or more, else the single run's own error, and at "
        "least the replicas' relative spread pooled over the replicated points: a single run's error covers one flow "
-       "history, not the scatter between packings (c "
+       "history, and two or three replicas' spread is itself uncertain (c "
     << (fits.pooled_c_points ? fmt(100 * fits.pooled_c, 2) + " % over " + std::to_string(fits.pooled_c_points) + " points" : std::string("not pooled"))
     << ", f " << (fits.pooled_f_points ? fmt(100 * fits.pooled_f, 2) + " % over " + std::to_string(fits.pooled_f_points) + " points" : std::string("not pooled"))
     << ", discharge " << (fits.pooled_w_points ? fmt(100 * fits.pooled_w, 2) + " % over " + std::to_string(fits.pooled_w_points) + " points" : std::string("not pooled"))

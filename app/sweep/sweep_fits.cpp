@@ -108,8 +108,8 @@ std::vector<SweepPointValues> sweep_point_values(const nlohmann::json& table) {
 }
 
 namespace {
-// sqrt(Σ (n_i − 1) (s_i/m_i)² / Σ (n_i − 1)) over the points whose quantity has n ≥ 2 replicas; the
-// points with one replica then get err = max(own, pooled · mean).
+// sqrt(Σ (n_i − 1) (s_i/m_i)² / Σ (n_i − 1)) over the points whose quantity has n ≥ 2 replicas; every
+// point then gets err = max(its own, pooled · mean).
 void pool_and_floor(std::vector<SweepPointValues>& points, double SweepPointValues::*mean, double SweepPointValues::*err,
                     int SweepPointValues::*n, double& pooled, int& pooled_points) {
   double num = 0, den = 0;
@@ -123,8 +123,10 @@ void pool_and_floor(std::vector<SweepPointValues>& points, double SweepPointValu
     }
   pooled = den > 0 ? std::sqrt(num / den) : kNaN;
   if (!(den > 0)) return;
+  // Every point, not only those run once: the spread of two or three replicas is itself uncertain (two
+  // replicas at 171 and 168 m/s said 2 % where six packings of another point scatter by 13 %).
   for (SweepPointValues& p : points)
-    if (p.*n == 1 && std::isfinite(p.*mean)) p.*err = std::max(std::isfinite(p.*err) ? p.*err : 0.0, pooled * std::abs(p.*mean));
+    if (p.*n >= 1 && std::isfinite(p.*mean)) p.*err = std::max(std::isfinite(p.*err) ? p.*err : 0.0, pooled * std::abs(p.*mean));
 }
 }  // namespace
 

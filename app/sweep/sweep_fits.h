@@ -18,8 +18,8 @@ struct SweepPointValues {
   std::string label;
   double gravity_g = 0, youngs_modulus_pa = 0, outlet_width_m = 0, diameter_m = 1;
   double gamma = 0, c0_m_per_s = 0, grain_speed_m_per_s = 0;
-  // mean, error (the replicas' spread when ≥ 2 resolved; else the single run's own error, at least the
-  // sweep's pooled relative replica spread times the mean: SweepFits::pooled_*), replicas resolved
+  // mean, error (the replicas' spread when ≥ 2 resolved, else the single run's own error; at least the
+  // sweep's pooled relative replica spread times the mean, SweepFits::pooled_*), replicas resolved
   double c = 0, c_err = 0, f = 0, f_err = 0, w = 0, w_err = 0;
   int c_n = 0, f_n = 0, w_n = 0;
   double phi = 0, z = 0, max_overlap = 0, inertial_bulk = 0;  // NaN where absent
@@ -38,8 +38,8 @@ struct SweepFits {
   std::vector<SweepPointValues> points;
   // The replicas' relative spread pooled over the points that have two or more (sqrt of the (n − 1)-
   // weighted mean of (spread/mean)²), and how many points it pools: a single run's own error covers one
-  // flow history only, and packings of the same scene scatter more (docs/analysis.md), so a point with
-  // one replica carries at least this spread. NaN (0 points) where nothing is replicated.
+  // flow history only, and packings of the same scene scatter more (docs/analysis.md), so every point
+  // carries at least this spread. NaN (0 points) where nothing is replicated.
   double pooled_c = std::numeric_limits<double>::quiet_NaN(), pooled_f = std::numeric_limits<double>::quiet_NaN(),
          pooled_w = std::numeric_limits<double>::quiet_NaN();
   int pooled_c_points = 0, pooled_f_points = 0, pooled_w_points = 0;
