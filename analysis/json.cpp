@@ -43,6 +43,12 @@ nlohmann::json to_json(const Front& f, bool with_trajectory) {
 nlohmann::json to_json(const WaveReport& r, bool with_trajectories) {
   nlohmann::json j;
   j["kind"] = r.kind;
+  // What the errors cover (issue 11): the estimators within this record's one flow history. Other
+  // packings of the same scene scatter more (docs/analysis.md, "Six packings at E = 1e5"); replicas
+  // measure it.
+  j["error_scope"] =
+      "this run's estimators, within its one flow history; other packings of the scene scatter more (13 % in c on the paper "
+      "scene at E = 1e5 over 6 packings, docs/analysis.md): silo run --replicas N reports the spread";
   j["region"] = r.kind == "flow" ? "inside the flowing column (the paper's waves)"
                                  : "the static packing above the flowing zone (the opening front and its traces)";
   j["n_columns"] = r.n_columns;

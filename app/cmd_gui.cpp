@@ -216,6 +216,159 @@ void run_script(gui::GuiWindow& window, gui::GuiControls& c, const std::vector<S
 
 }  // namespace
 
+namespace {
+
+// What the GUI's three threads share: the commands (window -> simulation), the view settings, the
+// newest frame (simulation -> render) and the newest image and readout (render -> window).
+struct GuiShared {
+  Commands cmd;
+  std::atomic<bool> done{false};
+  std::atomic<double> vy_range{1.0};  // set by the window thread, read by the simulation thread
+  std::atomic<double> zoom{1.0}, zoom_centre{0.5};
+  std::mutex image_mutex;
+  render::RgbImage latest_image;  // guarded by image_mutex, as the two below
+  bool image_new = false;
+  gui::GuiReadout latest_readout;
+  pipeline::Channel<LiveFrame> frames{1, pipeline::ChannelMode::Latest};
+};
+
+// The simulation thread: applies the window's commands, steps the run 0.02 s per drawn frame while it
+// runs, and publishes a frame with the live readout at most every 0.05 s. The trackers and exit times
+// are silo run's (a RunConsumer without sinks) from the opening on: silo run's clock starts at the
+// opening, the GUI's at the settled packing, so they are told when it was.
+void simulation_loop(GuiShared& sh, InSituRun& run, const Scene& scene) {
+  sim::Engine& e = run.engine();
+  std::unique_ptr<RunConsumer> waves;
+  double t_open = NAN;
+  std::int64_t columns_seen = 0, columns_reported = -1;
+  SpacetimeHistory history(run.heights_m(), 2048);
+  run.add_feed([&](Frame f) {
+    for (const auto& c : f.columns) history.add(c);
+    if (waves) {
+      waves->consume(f);
+      columns_seen += static_cast<std::int64_t>(f.columns.size());
+    }
+  });
+  // The report (both trackers' global estimators) costs more as the record grows: it is taken again
+  // when new columns came in and the last one took at most a fifth of the wall time since.
+  analysis::RunWaves report;
+  analysis::RateFit discharge;
+  double report_cost_s = 0;
+  auto last_report = std::chrono::steady_clock::now();
+  // Steps per drawn frame: 0.02 s, in whole sample chunks.
+  const int chunk = run.schedule().sample_every;
+  const std::int64_t frame_steps = (std::max(chunk, static_cast<int>(std::lround(0.02 / scene.sim.dt_s))) + chunk - 1) / chunk * chunk;
+  auto last = std::chrono::steady_clock::now();
+  double rate = NAN;
+  std::string message = "settled; press Open outlet to start the flow";
+  try {
+    while (!sh.done) {
+      const Commands::Taken next = sh.cmd.apply(e, &message);
+      if (next.quit) break;
+      const bool running = next.running, step_once = next.step_once;
+      if (std::isfinite(next.opened_at_s) && !waves) {
+        Scene live = scene;
+        live.sim = e.config();
+        t_open = next.opened_at_s;
+        waves = std::make_unique<RunConsumer>(live, run.heights_m(), t_open);
+      }
+      if (!running && !step_once) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      } else {
+        const double particle_steps0 = run.particle_steps(), wall0 = run.stepping_wall_s();
+        run.advance(run.step() + frame_steps);
+        if (!run.error().empty()) throw sim::SimError(run.error());
+        rate = (run.particle_steps() - particle_steps0) / (run.stepping_wall_s() - wall0);
+      }
+      const auto now = std::chrono::steady_clock::now();
+      if (std::chrono::duration<double>(now - last).count() < 0.05 && !step_once) continue;
+      last = now;
+      LiveFrame f;
+      f.input = live_frame_input(e, scene, history, sh.vy_range.load(), sh.zoom.load(), sh.zoom_centre.load());
+      auto& r = f.readout;
+      if (waves) {
+        const double since = std::chrono::duration<double>(now - last_report).count();
+        if (columns_seen != columns_reported && (since >= 5 * report_cost_s || step_once)) {
+          const auto t0 = std::chrono::steady_clock::now();
+          report = waves->trackers().report();
+          discharge = analysis::fit_discharge(waves->exit_times_s(), t_open);
+          last_report = std::chrono::steady_clock::now();
+          report_cost_s = std::chrono::duration<double>(last_report - t0).count();
+          columns_reported = columns_seen;
+        }
+        mark_waves(report, &f.input);
+        fill_wave_readout(report, discharge, &r);
+      }
+      r.time_s = e.time_s();
+      r.step = e.step_count();
+      r.particles = static_cast<std::int64_t>(e.particle_count());
+      r.discharged = static_cast<std::int64_t>(e.exits().size());
+      r.running = running;
+      r.outlet_open = e.outlet_open();
+      r.phase = e.outlet_open() ? "draining" : "settled, plug in";
+      r.particle_steps_per_s = rate;
+      r.message = message;
+      sh.frames.push(std::move(f));
+    }
+  } catch (const std::exception& ex) {
+    std::lock_guard lock(sh.image_mutex);
+    sh.latest_readout.message = std::string("error: ") + ex.what();
+  }
+  sh.frames.close();
+}
+
+// The render thread: the newest frame -> the newest image.
+void render_loop(GuiShared& sh, int width_px, int height_px) {
+  render::FrameRenderer renderer(width_px, height_px);
+  while (auto f = sh.frames.pop()) {
+    render::RgbImage img;
+    renderer.render(f->input, &img);
+    std::lock_guard lock(sh.image_mutex);
+    sh.latest_image = std::move(img);
+    sh.latest_readout = f->readout;
+    sh.image_new = true;
+  }
+}
+
+// The window's controls, each a command to the simulation thread or a view setting.
+gui::GuiControls window_controls(GuiShared& sh, const Scene& scene) {
+  gui::GuiControls c;
+  c.initial.gravity_g = scene.sim.gravity_g;
+  c.initial.youngs_modulus_pa = scene.sim.youngs_modulus_pa;
+  c.initial.vy_min_m_per_s = -sh.vy_range.load();
+  c.initial.vy_max_m_per_s = sh.vy_range.load();
+  Commands& cmd = sh.cmd;
+  c.on_play = [&cmd] { std::lock_guard l(cmd.m); cmd.running = true; };
+  c.on_pause = [&cmd] { std::lock_guard l(cmd.m); cmd.running = false; };
+  c.on_step = [&cmd] { std::lock_guard l(cmd.m); cmd.step_once = true; };
+  c.on_open_outlet = [&cmd] { std::lock_guard l(cmd.m); cmd.open_outlet = true; cmd.running = true; };
+  c.on_gravity_g = [&cmd](double v) { std::lock_guard l(cmd.m); cmd.gravity_g = v; };
+  c.on_youngs_modulus_pa = [&cmd](double v) { std::lock_guard l(cmd.m); cmd.modulus_pa = v; };
+  c.on_color_range = [&sh](double lo, double hi) { sh.vy_range = std::max(std::fabs(lo), std::fabs(hi)); };
+  c.on_zoom = [&sh](double z, double centre) {
+    sh.zoom = std::max(1.0, z);
+    sh.zoom_centre = std::clamp(centre, 0.0, 1.0);
+  };
+  c.on_export_png = [&sh](const std::string& path, std::string* err) {
+    std::lock_guard lock(sh.image_mutex);
+    return render::write_png(path, sh.latest_image, err);
+  };
+  c.on_quit = [&cmd] { std::lock_guard l(cmd.m); cmd.quit = true; };
+  c.poll = [&sh](render::RgbImage* img, gui::GuiReadout* readout) {
+    std::lock_guard lock(sh.image_mutex);
+    *readout = sh.latest_readout;
+    if (!sh.image_new) return false;
+    *img = sh.latest_image;
+    sh.image_new = false;
+    return true;
+  };
+  return c;
+}
+
+}  // namespace
+
+// silo gui: settle, then three threads around the run (simulation_loop, render_loop, the window) until
+// the window closes, the script ends or a signal comes.
 int gui_command(const GlobalOptions& g, const std::string& scene_path, const std::vector<std::string>& sets,
                 const std::string& script) {
   std::string why;
@@ -244,155 +397,22 @@ int gui_command(const GlobalOptions& g, const std::string& scene_path, const std
   schedule.sample_every = sample_every_steps(scene);
   schedule.data_every = schedule.sample_every;
   InSituRun run(scene, std::move(prep.engine), std::move(schedule));
-  sim::Engine& e = run.engine();
 
-  Commands cmd;
-  std::atomic<bool> done{false};
-  const int w = 960, h = 720;
-  // Set by the window thread, read by the simulation thread.
-  std::atomic<double> vy_range{vy_range_m_per_s(scene)};
-  std::atomic<double> zoom{1.0}, zoom_centre{0.5};
-  std::mutex image_mutex;
-  render::RgbImage latest_image;
-  bool image_new = false;
-  gui::GuiReadout latest_readout;
-  pipeline::Channel<LiveFrame> frames(1, pipeline::ChannelMode::Latest);
-
-  // Simulation thread.
-  std::thread sim_thread([&] {
-    // The trackers and exit times of silo run (a RunConsumer without sinks), from the opening on: silo
-    // run's clock starts at the opening, the GUI's at the settled packing, so they are told when it was.
-    std::unique_ptr<RunConsumer> waves;
-    double t_open = NAN;
-    std::int64_t columns_seen = 0, columns_reported = -1;
-    SpacetimeHistory history(run.heights_m(), 2048);
-    run.add_feed([&](Frame f) {
-      for (const auto& c : f.columns) history.add(c);
-      if (waves) {
-        waves->consume(f);
-        columns_seen += static_cast<std::int64_t>(f.columns.size());
-      }
-    });
-    // The report (both trackers' global estimators) costs more as the record grows: it is taken again
-    // when new columns came in and the last one took at most a fifth of the wall time since.
-    analysis::RunWaves report;
-    analysis::RateFit discharge;
-    double report_cost_s = 0;
-    auto last_report = std::chrono::steady_clock::now();
-    // Steps per drawn frame: 0.02 s, in whole sample chunks.
-    const int chunk = run.schedule().sample_every;
-    const std::int64_t frame_steps = (std::max(chunk, static_cast<int>(std::lround(0.02 / scene.sim.dt_s))) + chunk - 1) / chunk * chunk;
-    auto last = std::chrono::steady_clock::now();
-    double rate = NAN;
-    std::string message = "settled; press Open outlet to start the flow";
-    try {
-      while (!done) {
-        const Commands::Taken next = cmd.apply(e, &message);
-        if (next.quit) break;
-        const bool running = next.running, step_once = next.step_once;
-        if (std::isfinite(next.opened_at_s) && !waves) {
-          Scene live = scene;
-          live.sim = e.config();
-          t_open = next.opened_at_s;
-          waves = std::make_unique<RunConsumer>(live, run.heights_m(), t_open);
-        }
-        if (!running && !step_once) {
-          std::this_thread::sleep_for(std::chrono::milliseconds(10));
-        } else {
-          const double particle_steps0 = run.particle_steps(), wall0 = run.stepping_wall_s();
-          run.advance(run.step() + frame_steps);
-          if (!run.error().empty()) throw sim::SimError(run.error());
-          rate = (run.particle_steps() - particle_steps0) / (run.stepping_wall_s() - wall0);
-        }
-        const auto now = std::chrono::steady_clock::now();
-        if (std::chrono::duration<double>(now - last).count() < 0.05 && !step_once) continue;
-        last = now;
-        LiveFrame f;
-        f.input = live_frame_input(e, scene, history, vy_range.load(), zoom.load(), zoom_centre.load());
-        auto& r = f.readout;
-        if (waves) {
-          const double since = std::chrono::duration<double>(now - last_report).count();
-          if (columns_seen != columns_reported && (since >= 5 * report_cost_s || step_once)) {
-            const auto t0 = std::chrono::steady_clock::now();
-            report = waves->trackers().report();
-            discharge = analysis::fit_discharge(waves->exit_times_s(), t_open);
-            last_report = std::chrono::steady_clock::now();
-            report_cost_s = std::chrono::duration<double>(last_report - t0).count();
-            columns_reported = columns_seen;
-          }
-          mark_waves(report, &f.input);
-          fill_wave_readout(report, discharge, &r);
-        }
-        r.time_s = e.time_s();
-        r.step = e.step_count();
-        r.particles = static_cast<std::int64_t>(e.particle_count());
-        r.discharged = static_cast<std::int64_t>(e.exits().size());
-        r.running = running;
-        r.outlet_open = e.outlet_open();
-        r.phase = e.outlet_open() ? "draining" : "settled, plug in";
-        r.particle_steps_per_s = rate;
-        r.message = message;
-        frames.push(std::move(f));
-      }
-    } catch (const std::exception& ex) {
-      std::lock_guard lock(image_mutex);
-      latest_readout.message = std::string("error: ") + ex.what();
-    }
-    frames.close();
-  });
-
-  // Render thread: newest frame -> image.
-  std::thread render_thread([&] {
-    render::FrameRenderer renderer(w, h);
-    while (auto f = frames.pop()) {
-      render::RgbImage img;
-      renderer.render(f->input, &img);
-      std::lock_guard lock(image_mutex);
-      latest_image = std::move(img);
-      latest_readout = f->readout;
-      image_new = true;
-    }
-  });
-
-  gui::GuiControls c;
-  c.initial.gravity_g = scene.sim.gravity_g;
-  c.initial.youngs_modulus_pa = scene.sim.youngs_modulus_pa;
-  c.initial.vy_min_m_per_s = -vy_range.load();
-  c.initial.vy_max_m_per_s = vy_range.load();
-  c.on_play = [&] { std::lock_guard l(cmd.m); cmd.running = true; };
-  c.on_pause = [&] { std::lock_guard l(cmd.m); cmd.running = false; };
-  c.on_step = [&] { std::lock_guard l(cmd.m); cmd.step_once = true; };
-  c.on_open_outlet = [&] { std::lock_guard l(cmd.m); cmd.open_outlet = true; cmd.running = true; };
-  c.on_gravity_g = [&](double v) { std::lock_guard l(cmd.m); cmd.gravity_g = v; };
-  c.on_youngs_modulus_pa = [&](double v) { std::lock_guard l(cmd.m); cmd.modulus_pa = v; };
-  c.on_color_range = [&](double lo, double hi) { vy_range = std::max(std::fabs(lo), std::fabs(hi)); };
-  c.on_zoom = [&](double z, double centre) {
-    zoom = std::max(1.0, z);
-    zoom_centre = std::clamp(centre, 0.0, 1.0);
-  };
-  c.on_export_png = [&](const std::string& path, std::string* err) {
-    std::lock_guard lock(image_mutex);
-    return render::write_png(path, latest_image, err);
-  };
-  c.on_quit = [&] { std::lock_guard l(cmd.m); cmd.quit = true; };
-  c.poll = [&](render::RgbImage* img, gui::GuiReadout* readout) {
-    std::lock_guard lock(image_mutex);
-    *readout = latest_readout;
-    if (!image_new) return false;
-    *img = latest_image;
-    image_new = false;
-    return true;
-  };
+  GuiShared sh;
+  sh.vy_range = vy_range_m_per_s(scene);
+  std::thread sim_thread([&] { simulation_loop(sh, run, scene); });
+  std::thread render_thread([&] { render_loop(sh, 960, 720); });
+  gui::GuiControls c = window_controls(sh, scene);
   // Whatever ends the window (its close, the script's end, or an error: a failed glfwInit, an export
   // that cannot be written), the threads are stopped and joined before the error goes on.
   auto stop_threads = [&] {
     {
-      std::lock_guard l(cmd.m);
-      cmd.quit = true;
+      std::lock_guard l(sh.cmd.m);
+      sh.cmd.quit = true;
     }
-    done = true;
+    sh.done = true;
     sim_thread.join();
-    frames.close();
+    sh.frames.close();
     render_thread.join();
   };
   try {
@@ -402,8 +422,8 @@ int gui_command(const GlobalOptions& g, const std::string& scene_path, const std
         if (pipeline::stop_requested()) window.request_close();
     } else {
       run_script(window, c, steps, [&] {
-        std::lock_guard lock(image_mutex);
-        return latest_readout;
+        std::lock_guard lock(sh.image_mutex);
+        return sh.latest_readout;
       });
     }
   } catch (...) {

@@ -206,6 +206,132 @@ ResumeState read_resume(const RunOptions& o) {
 
 }  // namespace
 
+namespace {
+
+// A settle that fails names the likely cure: a smaller step, or more drag at large Γ (soft grains under
+// strong gravity, where the settle's collapse can press grains beyond the contact model's range: G = 20,
+// E = 1e4 on the default scene, the same particle at the same time with half the step; 50 /s carried it).
+[[noreturn]] void rethrow_settle_error(const sim::SimError& err, const Scene& scene) {
+  const std::string what = err.what();
+  const bool overlap = what.find("beyond the contact model's range") != std::string::npos ||
+                       what.find("left the silo through") != std::string::npos;
+  throw sim::SimError("while settling: " + what + time_step_hint(scene.sim) +
+                      (overlap ? "; or more drag while settling, e.g. --set protocol.settle_damping_per_s=50 (now " +
+                                     fmt_number(scene.sim.settle_damping_per_s) + " /s)"
+                               : ""));
+}
+
+// Interrupted while settling: nothing drained and nothing cached, a summary that says so; the exit code.
+int summary_of_interrupted_settle(const GlobalOptions& g, const SettleInterrupted& stop, OutputDir& out, RunRecord& rec,
+                                  Progress& progress, Clock::time_point wall0) {
+  progress.finish();
+  pipeline::uninstall_stop_handlers();
+  rec.interrupted = rec.interrupted_while_settling = true;
+  rec.interrupt_signal = pipeline::stop_signal();
+  rec.steps = stop.settle_steps;
+  rec.simulated_s = 0;
+  rec.wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
+  rec.outputs = out.committed_names();
+  write_summary(out, rec);
+  out.commit_all();
+  if (!g.quiet)
+    std::fprintf(stderr, "silo run: interrupted while settling (%.3g s of settle, %lld steps); nothing was drained "
+                         "or cached -> %s/summary.json\n",
+                 stop.settle_time_s, static_cast<long long>(stop.settle_steps), out.path().c_str());
+  return exit_code_for_stop(rec.interrupt_signal);
+}
+
+// The settled packing: beyond Hertz's validity is a warning of its own (the engine's once-only warning
+// fired while settling, before anyone listened: the paper's high-G, low-E corners run, and say so), and
+// its φ, Z and contacts go into the record.
+void record_settled_packing(sim::Engine& e, const Scene& scene, RunRecord& rec, Progress& progress) {
+  if (const double r = e.max_overlap_ratio(); r > sim::Engine::kHertzValidity) {
+    char w[224];
+    std::snprintf(w, sizeof w, "settled packing: max overlap delta/R = %.3g exceeds %.1f, where Hertz contact is outside its validity; results are qualitative",
+                  r, sim::Engine::kHertzValidity);
+    progress.message(std::string("warning: ") + w);
+    rec.warnings.push_back(w);
+  }
+  e.on_warning = [&rec, &progress](const std::string& w) {
+    progress.message("warning: " + w);
+    rec.warnings.push_back(w);
+  };
+  rec.packing_settled = analysis::measure_packing(e.snapshot(), scene.sim);
+}
+
+// The PNG frames' first number: a resumed run's continue from the frames stored up to its checkpoint
+// (they used to start at 0 again and overwrite them); PNGs numbered past that were drawn after the
+// checkpoint by a run that was then killed, and are drawn again (bench/soak.sh found them twice). A
+// fresh run removes the PNGs of an earlier run in the same folder.
+int first_png_frame(const std::optional<ResumeState>& resume, OutputDir& out, Progress& progress) {
+  if (!resume) {
+    if (const int stale = out.remove_earlier_frames(); stale > 0)
+      progress.message("removed " + std::to_string(stale) + " PNG frames of an earlier run from " + out.path() + "/frames");
+    return 0;
+  }
+  const int first_frame = static_cast<int>(resume->frame_times_s.size());
+  const std::filesystem::path frames_dir = std::filesystem::path(out.path()) / "frames";
+  std::error_code ec;
+  for (const auto& f : std::filesystem::directory_iterator(frames_dir, ec)) {
+    const std::string n = f.path().filename().string();
+    if (n.rfind("frame_", 0) == 0 && f.path().extension() == ".png" && std::atoi(n.c_str() + 6) >= first_frame)
+      std::filesystem::remove(f.path(), ec);
+  }
+  return first_frame;
+}
+
+// A resumed run's stored columns and exits feed the tracker and the panel again (not the store), read
+// from the store a batch at a time: a resume holds one batch of the record, not all of it (the 1e6-step
+// soak's resumed segments held it for their whole run, 427 MB at the end; docs/hardening.md). The store
+// sink opens the file for writing only at the first frame, after this.
+void replay_stored_record(RunConsumer& consumer, const ResumeState& resume) {
+  constexpr std::size_t kReplayBatch = 2048;
+  const store::StoreReader stored(resume.store_path);
+  for (std::size_t first = 0; first == 0 || first < resume.columns; first += kReplayBatch) {
+    Frame before;
+    if (resume.columns > 0) {
+      const analysis::SpacetimeField batch =
+          store::to_field(stored.read_spacetime_rows(first, std::min(kReplayBatch, resume.columns - first)));
+      for (std::size_t k = 0; k < batch.n_times(); ++k) before.columns.push_back(batch.column(k));
+    }
+    if (first == 0) before.exits = resume.exits;
+    consumer.replay(before);
+  }
+}
+
+// What the drain measured and what the outputs cost, into the record the summary is written from.
+void record_drain(RunRecord& rec, const Scene& scene, const sim::Engine& e, const InSituRun& run, RunConsumer& consumer,
+                  const ThreadTuner& tuner, RenderOutput* renderer, const ViewerSinks& viewers) {
+  rec.steps = e.step_count();
+  rec.simulated_s = e.time_s();
+  rec.particle_steps = run.particle_steps();
+  if (!run.packings().empty()) rec.packing_flow = run.packings().front();
+  rec.discharged = static_cast<std::int64_t>(e.exits().size());
+  rec.particles_left = static_cast<std::int64_t>(e.particle_count());
+  rec.max_overlap_ratio = e.max_overlap_seen();
+  rec.sample_interval_s = run.schedule().sample_every * scene.sim.dt_s;
+  rec.frames_drawn = consumer.frames_drawn();
+  rec.waves = consumer.finish();
+  rec.state_hash = e.state_hash();
+  rec.sim_threads = scene.sim.threads > 0 ? scene.sim.threads : tuner.threads();
+  rec.threads_choice = scene.sim.threads > 0 ? "" : tuner.report();
+  if (renderer) {
+    const auto t = renderer->timings();
+    rec.render_draw_median_s = t.draw_ms / 1e3;
+    rec.render_encode_median_s = t.png_ms / 1e3;
+    rec.render_movie_median_s = t.mp4_ms / 1e3;
+    for (const auto& [name, ms] : t.phases.named()) rec.render_phases_median_s.emplace_back(name, ms / 1e3);
+    rec.render_encoder_cpu_per_frame_s = t.encoder_cpu_ms / 1e3;
+    if (!renderer->error().empty()) rec.warnings.push_back("render: " + renderer->error());
+  }
+  if (viewers.vtk) rec.vtk_frame_write_median_s = viewers.vtk->frame_write_median_s();
+}
+
+}  // namespace
+
+// silo run: settle (or resume), then the in-situ run with its consumers (store, tracker, frames,
+// movie, viewers) until the drain ends, and the summary.
+
 int run_command(const GlobalOptions& g, const RunOptions& o) {
   std::optional<ResumeState> resume;
   if (!o.resume.empty()) resume = read_resume(o);
@@ -229,53 +355,17 @@ int run_command(const GlobalOptions& g, const RunOptions& o) {
       prep = prepare_settled(scene.sim, progress, !g.no_cache);
     } catch (const sim::SimError& err) {
       pipeline::uninstall_stop_handlers();
-      // At large Γ (soft grains under strong gravity) the settle's collapse can press grains beyond
-      // the contact model's range at any step (G = 20, E = 1e4 on the default scene: the same particle
-      // at the same time with half the step); more drag while settling carries it (50 /s did).
-      const std::string what = err.what();
-      const bool overlap = what.find("beyond the contact model's range") != std::string::npos ||
-                           what.find("left the silo through") != std::string::npos;
-      throw sim::SimError("while settling: " + what + time_step_hint(scene.sim) +
-                          (overlap ? "; or more drag while settling, e.g. --set protocol.settle_damping_per_s=50 (now " +
-                                         fmt_number(scene.sim.settle_damping_per_s) + " /s)"
-                                   : ""));
+      rethrow_settle_error(err, scene);
     } catch (const SettleInterrupted& stop) {
-      // Nothing drained and nothing cached: a summary that says so, and the signal's exit code.
-      progress.finish();
-      pipeline::uninstall_stop_handlers();
-      rec.interrupted = rec.interrupted_while_settling = true;
-      rec.interrupt_signal = pipeline::stop_signal();
-      rec.steps = stop.settle_steps;
-      rec.simulated_s = 0;
-      rec.wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
-      rec.outputs = out.committed_names();
-      write_summary(out, rec);
-      out.commit_all();
-      if (!g.quiet)
-        std::fprintf(stderr, "silo run: interrupted while settling (%.3g s of settle, %lld steps); nothing was drained "
-                             "or cached -> %s/summary.json\n",
-                     stop.settle_time_s, static_cast<long long>(stop.settle_steps), out.path().c_str());
-      return exit_code_for_stop(rec.interrupt_signal);
+      return summary_of_interrupted_settle(g, stop, out, rec, progress, wall0);
     }
   }
   sim::Engine& e = *prep.engine;
   rec.settle = prep.settle;
-  // The settled packing beyond Hertz's validity is a warning of its own (the engine's once-only warning
-  // fired while settling, before anyone listened): the paper's high-G, low-E corners run, and say so.
-  if (const double r = e.max_overlap_ratio(); r > sim::Engine::kHertzValidity) {
-    char w[224];
-    std::snprintf(w, sizeof w, "settled packing: max overlap delta/R = %.3g exceeds %.1f, where Hertz contact is outside its validity; results are qualitative",
-                  r, sim::Engine::kHertzValidity);
-    progress.message(std::string("warning: ") + w);
-    rec.warnings.push_back(w);
-  }
   rec.settled_from_cache = prep.from_cache;
-  e.on_warning = [&](const std::string& w) {
-    progress.message("warning: " + w);
-    rec.warnings.push_back(w);
-  };
-  rec.packing_settled = analysis::measure_packing(e.snapshot(), scene.sim);
+  record_settled_packing(e, scene, rec, progress);
 
+  // The run and its consumers: the store, then the frames, the movie and the viewers' files.
   RunSchedule schedule = drain_schedule(scene, resume.has_value());
   schedule.stop = pipeline::stop_requested;
   InSituRun run(scene, std::move(prep.engine), std::move(schedule));
@@ -284,51 +374,19 @@ int run_command(const GlobalOptions& g, const RunOptions& o) {
     consumer.add_sink(std::make_unique<StoreOutput>(scene, resume->store_path, run.heights_m()));
   else
     consumer.add_sink(std::make_unique<StoreOutput>(scene, out, run.heights_m()));
-  // A resumed run's PNGs continue the numbering from the frames stored up to its checkpoint (they used
-  // to start at 0 again and overwrite them); PNGs numbered past that were drawn after the checkpoint by
-  // a run that was then killed, and are drawn again (bench/soak.sh found them twice).
-  int first_frame = 0;
-  if (resume) {
-    first_frame = static_cast<int>(resume->frame_times_s.size());
-    const std::filesystem::path frames_dir = std::filesystem::path(out.path()) / "frames";
-    std::error_code ec;
-    for (const auto& f : std::filesystem::directory_iterator(frames_dir, ec)) {
-      const std::string n = f.path().filename().string();
-      if (n.rfind("frame_", 0) == 0 && f.path().extension() == ".png" && std::atoi(n.c_str() + 6) >= first_frame)
-        std::filesystem::remove(f.path(), ec);
-    }
-  }
-  if (!resume)
-    if (const int stale = out.remove_earlier_frames(); stale > 0)
-      progress.message("removed " + std::to_string(stale) + " PNG frames of an earlier run from " + out.path() + "/frames");
+  const int first_frame = first_png_frame(resume, out, progress);
   if (resume && !o.no_render) set_movie_aside(out.path(), resume->frame_times_s.size());
   RenderOutput* renderer = add_render_sink(consumer, scene, out, o.no_render, progress, first_frame);
   const ViewerSinks viewers = add_viewer_sinks(consumer, scene, out, o.no_render, resume ? &resume->frame_times_s : nullptr);
-  if (resume) {
-    // The stored columns and exits feed the tracker and the panel again (not the store), read from the
-    // store a batch at a time: a resume holds one batch of the record, not all of it (the 1e6-step soak's
-    // resumed segments held it for their whole run, 427 MB at the end; docs/hardening.md). The store
-    // sink opens the file for writing only at the first frame, after this.
-    constexpr std::size_t kReplayBatch = 2048;
-    const store::StoreReader stored(resume->store_path);
-    for (std::size_t first = 0; first == 0 || first < resume->columns; first += kReplayBatch) {
-      Frame before;
-      if (resume->columns > 0) {
-        const analysis::SpacetimeField batch =
-            store::to_field(stored.read_spacetime_rows(first, std::min(kReplayBatch, resume->columns - first)));
-        for (std::size_t k = 0; k < batch.n_times(); ++k) before.columns.push_back(batch.column(k));
-      }
-      if (first == 0) before.exits = resume->exits;
-      consumer.replay(before);
-    }
-  }
+  if (resume) replay_stored_record(consumer, *resume);
 
   ConsumerThread consumer_thread(consumer);
   run.add_feed([&](Frame f) { consumer_thread.push(std::move(f)); });
 
+  // Between chunks: the thread count while it is being measured (run.threads = 0: all cores against one
+  // less, thread_tuner.h), and the progress line.
   std::int64_t last_progress_step = 0;
   auto last_progress = Clock::now();
-  // run.threads = 0 (all cores): the count is measured, all cores against one less (thread_tuner.h).
   ThreadTuner tuner(scene.sim.threads > 0 ? 1 : omp_get_max_threads(), run.schedule().end_step - run.step());
   const auto tuner_clock0 = Clock::now();
   run.after_chunk = [&](const InSituRun& r) {
@@ -362,16 +420,7 @@ int run_command(const GlobalOptions& g, const RunOptions& o) {
     rec.interrupt_signal = pipeline::stop_signal();
   }
 
-  rec.steps = e.step_count();
-  rec.simulated_s = e.time_s();
-  rec.particle_steps = run.particle_steps();
-  if (!run.packings().empty()) rec.packing_flow = run.packings().front();
-  rec.discharged = static_cast<std::int64_t>(e.exits().size());
-  rec.particles_left = static_cast<std::int64_t>(e.particle_count());
-  rec.max_overlap_ratio = e.max_overlap_seen();
-  rec.sample_interval_s = run.schedule().sample_every * scene.sim.dt_s;
-  rec.frames_drawn = consumer.frames_drawn();
-  rec.waves = consumer.finish();
+  record_drain(rec, scene, e, run, consumer, tuner, renderer, viewers);
   // The movie is closed now: a resumed run's two parts are joined.
   if (resume) {
     const std::string w = join_movies(out.path());
@@ -379,19 +428,6 @@ int run_command(const GlobalOptions& g, const RunOptions& o) {
   }
   rec.discharge = analysis::fit_discharge(consumer.exit_times_s(), 0.0);  // t = 0 is the opening
   rec.wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
-  rec.state_hash = e.state_hash();
-  rec.sim_threads = scene.sim.threads > 0 ? scene.sim.threads : tuner.threads();
-  rec.threads_choice = scene.sim.threads > 0 ? "" : tuner.report();
-  if (renderer) {
-    const auto t = renderer->timings();
-    rec.render_draw_median_s = t.draw_ms / 1e3;
-    rec.render_encode_median_s = t.png_ms / 1e3;
-    rec.render_movie_median_s = t.mp4_ms / 1e3;
-    for (const auto& [name, ms] : t.phases.named()) rec.render_phases_median_s.emplace_back(name, ms / 1e3);
-    rec.render_encoder_cpu_per_frame_s = t.encoder_cpu_ms / 1e3;
-    if (!renderer->error().empty()) rec.warnings.push_back("render: " + renderer->error());
-  }
-  if (viewers.vtk) rec.vtk_frame_write_median_s = viewers.vtk->frame_write_median_s();
   rec.outputs = list_outputs(out, resume.has_value());
   write_summary(out, rec);
   out.commit_all();

@@ -82,11 +82,6 @@ void write_summary(OutputDir& out, const RunRecord& r) {
   j["derived"] = analysis::to_json(analysis::derived(s.sim));
   j["spacetime_sample_interval_s"] = r.sample_interval_s;
   j["waves"] = analysis::to_json(r.waves.flow);
-  // What the errors cover (issue 11): the estimators within this run's one flow history. Other packings
-  // of the same scene scatter more (docs/analysis.md, "Six packings at E = 1e5"); replicas measure it.
-  j["waves"]["error_scope"] =
-      "this run's estimators, within its one flow history; other packings of the scene scatter more (13 % in c on the paper "
-      "scene at E = 1e5 over 6 packings, docs/analysis.md): silo run --replicas N reports the spread";
   j["waves_static"] = analysis::to_json(r.waves.static_front);
   j["frames_drawn"] = r.frames_drawn;
   if (std::find(r.outputs.begin(), r.outputs.end(), "movie.mp4") != r.outputs.end())
