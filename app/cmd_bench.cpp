@@ -61,6 +61,10 @@ int bench_command(const GlobalOptions& g, const BenchOptions& o) {
       {"phases_s",
        {{"neighbours", t.neighbours_s}, {"contacts", t.pair_kernel_s}, {"walls", t.particle_pass_s},
         {"integration", t.separate_kick_drift_s}, {"checks", t.checks_s}}},  // keys kept from before the renaming (docs/bench.md)
+      // The same times under the names of what they time (sim::PhaseTimes).
+      {"phase_times_s",
+       {{"neighbours_s", t.neighbours_s}, {"pair_kernel_s", t.pair_kernel_s}, {"particle_pass_s", t.particle_pass_s},
+        {"separate_kick_drift_s", t.separate_kick_drift_s}, {"checks_s", t.checks_s}}},
       {"neighbour_builds", e.neighbours().builds},
       {"pairs", e.neighbours().pair_count()},
       {"sampling",
