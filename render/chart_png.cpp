@@ -111,6 +111,30 @@ bool write_chart_png(const std::string& path, const ChartSpec& spec, std::string
     }
     chart->SetShowLegend(labelled > 0);
     chart->GetLegend()->GetLabelProperties()->SetFontSize(13);
+    // The legend goes in the corner that hides the fewest data points (top right unless that one hides
+    // more: a rising law, such as c/c0 against v_G/c0, has its largest points there).
+    {
+      std::vector<std::pair<double, double>> pts;
+      for (const ChartSeries& sr : spec.series)
+        for (std::size_t i = 0; i < sr.x.size() && i < sr.y.size(); ++i)
+          if (usable(sr.x[i], sr.y[i])) pts.emplace_back(spec.log_x ? std::log10(sr.x[i]) : sr.x[i], spec.log_y ? std::log10(sr.y[i]) : sr.y[i]);
+      double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+      for (const auto& [x, y] : pts) x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+      const int rows = std::max(1, labelled);
+      const double box_w = 0.4, box_h = std::min(0.6, 0.06 * rows + 0.04);  // the legend's share of the plot
+      int best = 0, best_count = -1;
+      for (int corner = 0; corner < 4; ++corner) {  // top right, top left, bottom right, bottom left
+        const bool right = corner % 2 == 0, top = corner < 2;
+        int count = 0;
+        for (const auto& [x, y] : pts) {
+          const double u = x1 > x0 ? (x - x0) / (x1 - x0) : 0.5, v = y1 > y0 ? (y - y0) / (y1 - y0) : 0.5;
+          if ((right ? u >= 1 - box_w : u <= box_w) && (top ? v >= 1 - box_h : v <= box_h)) ++count;
+        }
+        if (best_count < 0 || count < best_count) best = corner, best_count = count;
+      }
+      chart->GetLegend()->SetHorizontalAlignment(best % 2 == 0 ? vtkChartLegend::RIGHT : vtkChartLegend::LEFT);
+      chart->GetLegend()->SetVerticalAlignment(best < 2 ? vtkChartLegend::TOP : vtkChartLegend::BOTTOM);
+    }
     OffscreenContext ctx(spec.width_px, spec.height_px);
     auto actor = vtkSmartPointer<vtkContextActor>::New();
     actor->GetScene()->AddItem(chart);
