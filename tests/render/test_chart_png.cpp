@@ -73,18 +73,36 @@ ChartSpec two_points(bool with_errors) {
 TEST(ChartPng, LogAxesDrawThePointsWhereTheDataPutThem) {
   const fs::path p = out_path("two_points.png");
   std::string err;
-  ASSERT_TRUE(write_chart_png(p.string(), two_points(false), &err)) << err;
+  ChartSpec spec = two_points(false);
+  spec.series[0].label.clear();  // no legend: only the two markers are red
+  ASSERT_TRUE(write_chart_png(p.string(), spec, &err)) << err;
   RgbImage img;
   ASSERT_TRUE(read_png(p.string(), &img, &err)) << err;
   EXPECT_EQ(img.width, 900);
   EXPECT_EQ(img.height, 650);
   const RedInk ink = red_ink(img);
-  // Two markers of 8 px (and the legend's swatch): tens of red pixels, in both halves.
+  // Two markers of 8 px: tens of red pixels, in both halves.
   ASSERT_GT(ink.left, 20);
   ASSERT_GT(ink.right, 20);
-  // y = 100 at x = 1e-3 is drawn higher (a smaller row) than y = 10 at x = 1e-5. The legend swatch
-  // sits top right, which only pulls the right half's mean up further.
+  // y = 100 at x = 1e-3 is drawn higher (a smaller row) than y = 10 at x = 1e-5.
   EXPECT_LT(ink.mean_row_right, ink.mean_row_left - 100);
+}
+
+// The legend goes in the corner that hides the fewest points: these rise to the top right, so its red
+// swatch is drawn top left, and the top right holds only the marker.
+TEST(ChartPng, TheLegendStandsClearOfTheData) {
+  const fs::path p = out_path("legend_corner.png");
+  std::string err;
+  ASSERT_TRUE(write_chart_png(p.string(), two_points(false), &err)) << err;
+  RgbImage img;
+  ASSERT_TRUE(read_png(p.string(), &img, &err)) << err;
+  int top_left = 0;
+  for (int y = 0; y < img.height / 4; ++y)
+    for (int x = 0; x < img.width / 2; ++x) {
+      const std::uint8_t* q = &img.rgb[(static_cast<std::size_t>(y) * img.width + x) * 3];
+      top_left += q[0] >= 180 && q[1] <= 80 && q[2] <= 80;
+    }
+  EXPECT_GT(top_left, 10);  // the swatch (the lower point, at x = 1e-5, is drawn low)
 }
 
 TEST(ChartPng, ErrorBarsAddInk) {
