@@ -363,6 +363,8 @@ int run_command(const GlobalOptions& g, const RunOptions& o) {
   sim::Engine& e = *prep.engine;
   rec.settle = prep.settle;
   rec.settled_from_cache = prep.from_cache;
+  rec.settle_damping_per_s = prep.settle_damping_per_s > 0 ? prep.settle_damping_per_s : scene.sim.settle_damping_per_s;
+  if (prep.settle_damping_per_s > 0) rec.warnings.push_back(prep.warnings.front());
   record_settled_packing(e, scene, rec, progress);
 
   // The run and its consumers: the store, then the frames, the movie and the viewers' files.

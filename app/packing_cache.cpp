@@ -1,6 +1,8 @@
 #include "app/packing_cache.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -123,7 +125,9 @@ bool read_settle_record(const std::string& path, sim::SettleResult& r) {
   }
 }
 
-Prepared prepare_settled(const sim::SimConfig& cfg, Progress& progress, bool use_cache, bool open) {
+namespace {
+
+Prepared prepare_settled_once(const sim::SimConfig& cfg, Progress& progress, bool use_cache, bool open) {
   Prepared out;
   const std::string dir = cache_directory();
   out.cache_file = dir + "/settled-" + settle_key(cfg) + ".bin";
@@ -206,6 +210,51 @@ Prepared prepare_settled(const sim::SimConfig& cfg, Progress& progress, bool use
   }
   if (open) sim::open_and_reset(*out.engine);
   return out;
+}
+
+// The settle's collapse pressed grains beyond the contact model's range, or through a wall.
+bool collapse_failure(const std::string& what) {
+  return what.find("beyond the contact model's range") != std::string::npos || what.find("left the silo through") != std::string::npos;
+}
+
+}  // namespace
+
+double settle_retry_damping_per_s(const sim::SimConfig& cfg) {
+  //   c = max(5 c_0, 2.2 sqrt(g G / d))
+  return std::max(5.0 * cfg.settle_damping_per_s, 2.2 * std::sqrt(cfg.gravity_m_per_s2() / cfg.diameter_m));
+}
+
+// At large Γ (soft grains under strong gravity) the settle's collapse can press grains beyond the
+// contact model's range whatever the step (docs/sweep.md, "The high-G, low-E corners"): the paper's
+// G = 20, E = 1e4 corner fails with the default drag of 2 /s, and carries with about 2.2 sqrt(g G/d)
+// (30 /s at 20 g). So a settle that fails that way is tried again with that drag, then twice it; the
+// run says so (a warning), and the packing is cached under the drag that carried it. A scene that
+// settles with its own drag is untouched (its packing, cache key and hashes are those of before).
+Prepared prepare_settled(const sim::SimConfig& cfg, Progress& progress, bool use_cache, bool open) {
+  sim::SimConfig c = cfg;
+  std::vector<std::string> failures;
+  for (int attempt = 0;; ++attempt) {
+    try {
+      Prepared out = prepare_settled_once(c, progress, use_cache, open);
+      if (!failures.empty()) {
+        char w[160];
+        std::snprintf(w, sizeof w, "settled with a drag of %.3g /s (with protocol.settle_damping_per_s = %.3g /s the settle's collapse failed: ",
+                      c.settle_damping_per_s, cfg.settle_damping_per_s);
+        const std::string text = std::string(w) + failures.front() + ")";
+        progress.message("warning: " + text);
+        out.warnings.insert(out.warnings.begin(), text);
+        out.settle_damping_per_s = c.settle_damping_per_s;
+      }
+      return out;
+    } catch (const sim::SimError& e) {
+      if (attempt >= 2 || !collapse_failure(e.what())) throw;
+      failures.push_back(e.what());
+      c.settle_damping_per_s = attempt == 0 ? settle_retry_damping_per_s(cfg) : 2.0 * c.settle_damping_per_s;
+      char m[64];
+      std::snprintf(m, sizeof m, "%.3g /s", c.settle_damping_per_s);
+      progress.message(std::string("note: the settle failed (") + e.what() + "); settling again with a drag of " + m);
+    }
+  }
 }
 
 }  // namespace silo::app

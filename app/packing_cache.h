@@ -38,8 +38,13 @@ struct Prepared {
   bool from_cache = false;
   std::string cache_file;
   double settle_wall_s = 0;
-  std::vector<std::string> warnings;      // settle_warning() when the settle did not converge
+  std::vector<std::string> warnings;      // settle_warning() when the settle did not converge; a settle carried by more drag
+  double settle_damping_per_s = 0;        // the drag that carried a settle retried with more (0: the scene's own)
 };
+
+// The drag a settle is tried again with when the scene's own let its collapse press grains beyond the
+// contact model's range: max(5 c, 2.2 sqrt(g G / d)) (docs/sweep.md, "The high-G, low-E corners").
+double settle_retry_damping_per_s(const sim::SimConfig& cfg);
 
 // The warning for a settle that stopped at its cap above its KE target; "" when it converged.
 // prepare_settled prints it (Progress::message); write_summary lists it in summary.json "warnings".
@@ -53,7 +58,8 @@ void write_settle_record(const std::string& path, const sim::SettleResult& r);  
 int remove_orphaned_temporaries(const std::string& dir);
 bool read_settle_record(const std::string& path, sim::SettleResult& r);          // false if absent or invalid
 
-// The settled engine for a scene, from the cache or by settling (and then caching) it.
+// The settled engine for a scene, from the cache or by settling (and then caching) it; a settle whose
+// collapse presses grains beyond the model's range is tried again with more drag (up to twice).
 // open = false leaves the plug in (the GUI opens it when the user asks).
 Prepared prepare_settled(const sim::SimConfig& cfg, Progress& progress, bool use_cache = true, bool open = true);
 

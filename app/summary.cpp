@@ -53,6 +53,7 @@ void write_summary(OutputDir& out, const RunRecord& r) {
                  {"kinetic_energy_per_particle_j", r.settle.ke_per_particle_j},
                  {"converged", r.settle.converged},
                  {"from_cache", r.settled_from_cache},
+                 {"damping_per_s", r.settle_damping_per_s > 0 ? r.settle_damping_per_s : s.sim.settle_damping_per_s},
                  {"init", s.sim.init == sim::InitMethod::Lattice ? "lattice" : "random"}};
   j["steps"] = r.steps;
   j["simulated_time_s"] = r.simulated_s;

@@ -16,6 +16,7 @@ struct RunRecord {
   const Scene* scene = nullptr;
   sim::SettleResult settle;
   bool settled_from_cache = false;
+  double settle_damping_per_s = 0;   // the drag the settle ran with (more than the scene's if a retry carried it)
   std::int64_t steps = 0;
   double simulated_s = 0, wall_s = 0, drain_wall_s = 0, particle_steps = 0;
   std::int64_t discharged = 0, particles_left = 0, frames_drawn = 0;
