@@ -248,12 +248,14 @@ int sweep_command(const GlobalOptions& g, const SweepOptions& o) {
   pipeline::install_stop_handlers();
   for (const SweepPoint& p : mine) {
     std::vector<nlohmann::json> point_rows;
-    for (int k = 0; k < spec.replicas && !interrupted; ++k) {
+    for (int k = 0; k < spec.replicas; ++k) {
       const fs::path dir = replica_dir(p, k);
       const std::uint64_t seed = seed0 + static_cast<std::uint64_t>(k);
       nlohmann::json s = read_summary(dir / "summary.json");
       const bool done = finished(s);
-      if (!done && !chosen_now(p, k)) {
+      // Once stopped, nothing more runs; the table still lists every run finished before (an interrupted
+      // shard's table used to end at the point it stopped in, dropping the later points' finished runs).
+      if (!done && (interrupted || !chosen_now(p, k))) {
         ++runs_left;
         continue;
       }
@@ -297,8 +299,7 @@ int sweep_command(const GlobalOptions& g, const SweepOptions& o) {
     }
     if (!point_rows.empty())
       points.push_back({{"point", p.index}, {"label", p.label}, {"axes", point_rows[0]["axes"]}, {"means", point_means(point_rows)}});
-    write_tables(interrupted ? "interrupted" : "running");
-    if (interrupted) break;
+    if (!interrupted) write_tables("running");  // once stopped, the table is written once, whole, below
   }
   pipeline::uninstall_stop_handlers();
   const std::string status = interrupted ? "interrupted"

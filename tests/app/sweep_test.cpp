@@ -9,6 +9,8 @@
 #include <sstream>
 #include <set>
 
+#include <sys/wait.h>
+
 #include "app/sweep/sweep_spec.h"
 #include "cli_support.h"
 
@@ -242,6 +244,27 @@ TEST(SweepCli, OnlyAndReplicasRunASubGridAndKeepWhatIsFinished) {
   const Result off_axis = run_silo("sweep " + f + " --out " + out + " --only G=3");
   EXPECT_EQ(off_axis.code, 2) << off_axis.output;
   EXPECT_NE(off_axis.output.find("'3' is not a value of axis G (1, 2)"), std::string::npos) << off_axis.output;
+}
+
+// A sweep stopped by Ctrl-C writes a table that still lists every run finished before, also those of
+// points after the one it stopped in (it used to end there, and a merge then lost them).
+TEST(SweepCli, AnInterruptedSweepKeepsEveryFinishedRunInItsTable) {
+  const std::string dir = fresh_dir("sweep-interrupted");
+  const std::string f = write_file(dir, "tiny_sweep.toml", "[sweep]\nname = \"tiny\"\nscene = \"" + tiny() +
+                                                               "\"\nreplicas = 1\ndrain_time_s = 8.0\n[[axis]]\nkey = \"G\"\nvalues = [1, 2]\n");
+  const std::string out = dir + "/out";
+  // G = 2 first, alone; then the whole sweep, stopped while G = 1 runs (60 s of drain: tens of seconds of wall).
+  ASSERT_EQ(run_silo("sweep " + f + " --out " + out + " --only G=2").code, 0);
+  const std::string cmd = cache_env() + "timeout --preserve-status -s INT 1.5 " + std::string(SILO_BINARY) + " sweep " + f + " --quiet --out " + out + " > /dev/null 2>&1";
+  const int rc = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(rc)) << rc;
+  EXPECT_EQ(WEXITSTATUS(rc), 130);
+  const nlohmann::json t = read_json(out + "/sweep.json");
+  EXPECT_EQ(t["status"], "interrupted");
+  const nlohmann::json rows = rows_by_label(t);
+  ASSERT_TRUE(rows.contains("G=2/0")) << t["rows"];  // after the point it stopped in, finished before
+  EXPECT_EQ(rows["G=2/0"]["status"], "completed");
+  if (rows.contains("G=1/0")) EXPECT_NE(rows["G=1/0"]["status"], "completed");  // the run it stopped
 }
 
 TEST(SweepCli, JobsRunShardsAtOnceAndMergeToTheSerialTable) {
