@@ -292,9 +292,9 @@ SweepFits fit_sweep(const nlohmann::json& table) {
       claim("coordination number 4.27 to 5.45 at 1 g", "cannot tell", "no point at G = 1");
     } else {
       claim("φ from 0.528 (stiffest) to 0.703 (softest) at 1 g", phi_lo >= 0.508 && phi_hi <= 0.723 ? "agrees" : "differs",
-            "φ = " + fmt(phi_lo) + " to " + fmt(phi_hi) + " over " + std::to_string(n) + " points at 1 g (agrees: within the paper's range ± 0.02)");
+            "φ = " + fmt(phi_lo) + " to " + fmt(phi_hi) + " over " + std::to_string(n) + " points at 1 g (the verdict: within the paper's range ± 0.02)");
       claim("coordination number 4.27 to 5.45 at 1 g", std::isfinite(z_lo) && z_lo >= 4.07 && z_hi <= 5.65 ? "agrees" : "differs",
-            "Z = " + fmt(z_lo) + " to " + fmt(z_hi) + " (agrees: within the paper's range ± 0.2)");
+            "Z = " + fmt(z_lo) + " to " + fmt(z_hi) + " (the verdict: within the paper's range ± 0.2)");
     }
     int ni = 0, below = 0;
     double imax = 0;
