@@ -54,8 +54,9 @@ double Engine::max_overlap_ratio() const {
 // delta/R of particle i against the nearest wall (front/back and the wall list).
 double Engine::wall_overlap_ratio(std::size_t i) const {
   const double R = p_.radius[i];
-  double d = -1e300;
-  for (std::size_t w = 0; w < walls_.size(); ++w) d = std::max(d, R - walls_.nearest(w, p_.x[i], p_.y[i], geom_.plug_closed).distance);
+  double d = -1e300;  // no wall within R: a negative ratio (only the walls that touch count)
+  for (std::size_t w = 0; w < walls_.size(); ++w)
+    if (walls_.near_bounds(w, p_.x[i], p_.y[i], R)) d = std::max(d, R - walls_.nearest(w, p_.x[i], p_.y[i], geom_.plug_closed).distance);
   if (geom_.has_depth_walls) d = std::max({d, R - p_.z[i], R - (geom_.depth - p_.z[i])});
   return d / R;
 }
@@ -109,7 +110,7 @@ Snapshot Engine::snapshot() const {
     // Every wall's overlap, in slot order (the front and back walls at theirs).
     double deltas[kMaxWallSlots] = {};
     for (std::size_t w = 0; w < walls_.size(); ++w)
-      deltas[walls_.slot(w)] = R - walls_.nearest(w, p_.x[i], p_.y[i], geom_.plug_closed).distance;
+      if (walls_.near_bounds(w, p_.x[i], p_.y[i], R)) deltas[walls_.slot(w)] = R - walls_.nearest(w, p_.x[i], p_.y[i], geom_.plug_closed).distance;
     deltas[kSlotFront] = geom_.has_depth_walls ? R - p_.z[i] : 0.0;
     deltas[kSlotBack] = geom_.has_depth_walls ? R - (geom_.depth - p_.z[i]) : 0.0;
     for (int s = 0; s < walls_.slots(); ++s) {

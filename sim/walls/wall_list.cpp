@@ -49,17 +49,14 @@ WallList::WallList(const SimConfig& cfg) : width_m_(cfg.width_m) {
 }
 
 bool WallList::within(double x, double y, double reach, bool plug_closed) const {
-  for (std::size_t k = 0; k < walls_.size(); ++k) {
-    const std::array<double, 4>& b = bounds_[k];
-    if (x < b[0] - reach || x > b[1] + reach || y < b[2] - reach || y > b[3] + reach) continue;  // far from it
-    if (nearest(k, x, y, plug_closed).distance < reach) return true;
-  }
+  for (std::size_t k = 0; k < walls_.size(); ++k)
+    if (near_bounds(k, x, y, reach) && nearest(k, x, y, plug_closed).distance < reach) return true;
   return false;
 }
 
 const Wall* WallList::behind(double x, double y, bool plug_closed) const {
   for (std::size_t k = 0; k < walls_.size(); ++k)
-    if (nearest(k, x, y, plug_closed).distance < 0.0) return walls_[k].get();
+    if (near_bounds(k, x, y, 0.0) && nearest(k, x, y, plug_closed).distance < 0.0) return walls_[k].get();
   return nullptr;
 }
 

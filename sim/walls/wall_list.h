@@ -43,6 +43,13 @@ class WallList {
   // and the checks call this for every candidate), any other kind through Wall::nearest.
   WallPoint nearest(std::size_t k, double x, double y, bool plug_closed) const;
 
+  // Whether centre (x, y) lies within `reach` of wall k's bounds (the cheap test: farther, it is farther
+  // than `reach` from the wall's surface, and not behind it).
+  bool near_bounds(std::size_t k, double x, double y, double reach) const {
+    const std::array<double, 4>& b = bounds_[k];
+    return !(x < b[0] - reach || x > b[1] + reach || y < b[2] - reach || y > b[3] + reach);
+  }
+
   // Whether centre (x, y) lies within `reach` of any of those walls' surfaces.
   bool within(double x, double y, double reach, bool plug_closed) const;
   // The wall a centre is behind (signed distance < 0), or nullptr: outside the silo through it.
