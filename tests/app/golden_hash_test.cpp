@@ -60,6 +60,15 @@ TEST(GoldenHash, HardStiffTwentyG) {
   EXPECT_EQ(h.flowed, 0x848f3e312eb427fdull);
 }
 
+// The paper scene (30,000 spheres, fixed dt = 1e-4 s), barely settled (0.02 s from its lattice) and 300
+// flow steps: the scene the wall list had to leave bit for bit (issue 12; the old and new binaries'
+// silo run of the same protocol both end in 0d29590cee5a9951).
+TEST(GoldenHash, PaperScene) {
+  const Hashes h = run_scene("assets/scenes/paper.toml", {"protocol.settle_max_time_s=0.02", "protocol.settle_extension=0"}, 300);
+  EXPECT_EQ(h.settled, 0x855049f634286841ull);
+  EXPECT_EQ(h.flowed, 0x0d29590cee5a9951ull);
+}
+
 // The hopper (issue 12: the first scene of the wall list that the flat silo does not have), 600 spheres
 // in a silo 60 m high: the inclined walls and their corners pinned from their first commit.
 TEST(GoldenHash, Hopper) {
