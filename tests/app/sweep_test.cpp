@@ -251,11 +251,16 @@ TEST(SweepCli, OnlyAndReplicasRunASubGridAndKeepWhatIsFinished) {
 TEST(SweepCli, AnInterruptedSweepKeepsEveryFinishedRunInItsTable) {
   const std::string dir = fresh_dir("sweep-interrupted");
   const std::string f = write_file(dir, "tiny_sweep.toml", "[sweep]\nname = \"tiny\"\nscene = \"" + tiny() +
-                                                               "\"\nreplicas = 1\ndrain_time_s = 8.0\n[[axis]]\nkey = \"G\"\nvalues = [1, 2]\n");
+                                                               "\"\nreplicas = 1\ndrain_time_s = 20.0\n[[axis]]\nkey = \"G\"\nvalues = [1, 2]\n");
   const std::string out = dir + "/out";
   // G = 2 first, alone; then the whole sweep, stopped while G = 1 runs (60 s of drain: tens of seconds of wall).
   ASSERT_EQ(run_silo("sweep " + f + " --out " + out + " --only G=2").code, 0);
-  const std::string cmd = cache_env() + "timeout --preserve-status -s INT 1.5 " + std::string(SILO_BINARY) + " sweep " + f + " --quiet --out " + out + " > /dev/null 2>&1";
+  // SIGINT once the G = 1 run has begun (its folder exists), not at a fixed time: a fast machine
+  // finished it, a slow one was still reading the sweep file.
+  const std::string run_dir = out + "/points/G=1/replica_0";
+  const std::string cmd = "bash -c '" + cache_env() + std::string(SILO_BINARY) + " sweep " + f + " --quiet --out " + out +
+                          " > /dev/null 2>&1 & pid=$!; for i in $(seq 600); do [ -d " + run_dir +
+                          " ] && break; sleep 0.05; done; sleep 0.3; kill -INT $pid; wait $pid'";
   const int rc = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(rc)) << rc;
   EXPECT_EQ(WEXITSTATUS(rc), 130);
@@ -264,7 +269,9 @@ TEST(SweepCli, AnInterruptedSweepKeepsEveryFinishedRunInItsTable) {
   const nlohmann::json rows = rows_by_label(t);
   ASSERT_TRUE(rows.contains("G=2/0")) << t["rows"];  // after the point it stopped in, finished before
   EXPECT_EQ(rows["G=2/0"]["status"], "completed");
-  if (rows.contains("G=1/0")) EXPECT_NE(rows["G=1/0"]["status"], "completed");  // the run it stopped
+  if (rows.contains("G=1/0")) {
+    EXPECT_NE(rows["G=1/0"]["status"], "completed");  // the run it stopped
+  }
 }
 
 TEST(SweepCli, JobsRunShardsAtOnceAndMergeToTheSerialTable) {
