@@ -213,8 +213,7 @@ namespace {
 // E = 1e4 on the default scene, the same particle at the same time with half the step; 50 /s carried it).
 [[noreturn]] void rethrow_settle_error(const sim::SimError& err, const Scene& scene) {
   const std::string what = err.what();
-  const bool overlap = what.find("beyond the contact model's range") != std::string::npos ||
-                       what.find("left the silo through") != std::string::npos;
+  const bool overlap = collapse_failure(what);
   throw sim::SimError("while settling: " + what + time_step_hint(scene.sim) +
                       (overlap ? "; or more drag while settling, e.g. --set protocol.settle_damping_per_s=50 (now " +
                                      fmt_number(scene.sim.settle_damping_per_s) + " /s)"

@@ -212,12 +212,11 @@ Prepared prepare_settled_once(const sim::SimConfig& cfg, Progress& progress, boo
   return out;
 }
 
-// The settle's collapse pressed grains beyond the contact model's range, or through a wall.
+}  // namespace
+
 bool collapse_failure(const std::string& what) {
   return what.find("beyond the contact model's range") != std::string::npos || what.find("left the silo through") != std::string::npos;
 }
-
-}  // namespace
 
 double settle_retry_damping_per_s(const sim::SimConfig& cfg) {
   //   c = max(5 c_0, 2.2 sqrt(g G / d))

@@ -45,6 +45,9 @@ struct Prepared {
 // The drag a settle is tried again with when the scene's own let its collapse press grains beyond the
 // contact model's range: max(5 c, 2.2 sqrt(g G / d)) (docs/sweep.md, "The high-G, low-E corners").
 double settle_retry_damping_per_s(const sim::SimConfig& cfg);
+// Whether a SimError's message says the settle's collapse pressed grains beyond the contact model's
+// range or through a wall (what more drag carries; prepare_settled retries it, silo run's message says so).
+bool collapse_failure(const std::string& what);
 
 // The warning for a settle that stopped at its cap above its KE target; "" when it converged.
 // prepare_settled prints it (Progress::message); write_summary lists it in summary.json "warnings".
