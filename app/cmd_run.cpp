@@ -245,9 +245,10 @@ int summary_of_interrupted_settle(const GlobalOptions& g, const SettleInterrupte
 // its φ, Z and contacts go into the record.
 void record_settled_packing(sim::Engine& e, const Scene& scene, RunRecord& rec, Progress& progress) {
   if (const double r = e.max_overlap_ratio(); r > sim::Engine::kHertzValidity) {
-    char w[224];
-    std::snprintf(w, sizeof w, "settled packing: max overlap delta/R = %.3g exceeds %.1f, where Hertz contact is outside its validity; results are qualitative",
-                  r, sim::Engine::kHertzValidity);
+    char w[320];
+    std::snprintf(w, sizeof w, "settled packing: max overlap delta/R = %.3g exceeds %.1f, where Hertz contact is outside its validity; results are qualitative%s",
+                  r, sim::Engine::kHertzValidity,
+                  r >= 1.0 ? " (delta/R >= 1: centres closer than one radius, the spheres interpenetrate)" : "");
     progress.message(std::string("warning: ") + w);
     rec.warnings.push_back(w);
   }

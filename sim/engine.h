@@ -98,7 +98,14 @@ class Engine {
 
   static constexpr int kCheckInterval = 50;       // steps between NaN / escape / overlap checks
   static constexpr double kHertzValidity = 0.1;   // delta/R beyond which Hertz is outside its validity (warning)
-  static constexpr double kOverlapLimit = 1.0;    // delta/R at which centres are closer than R: the run stops
+  // delta/R at which the run stops: a pair's centres within 0.1 R (a twentieth of a diameter), or a
+  // centre 0.9 R behind a wall's surface: the spheres are passing through each other or the wall.
+  // Hertz itself is defined up to delta = 2R (LAMMPS's pair force runs on to there), and silo's walls
+  // push a centre behind their surface back out. Beyond 1 (the old limit) run only the paper's
+  // high-G, low-E corners: on the paper scene at E = 1e4, G = 10 g settles to 1.17 and drains at up
+  // to 1.22, G = 20 g settles to 1.41 and drains at up to 1.74 (bulk phi 3.6: the spheres
+  // interpenetrate; docs/sweep.md, "The high-G, low-E corners").
+  static constexpr double kOverlapLimit = 1.9;
 
  private:
   SimConfig cfg_;

@@ -193,9 +193,11 @@ void Engine::check_state() {
         fail(p_.tag[i], s.str());
       }
     const double x = p_.x[i], y = p_.y[i], z = p_.z[i];
-    // Outside: behind a wall's surface, above the silo, or through the front or back wall.
-    const Wall* through = walls_.behind(x, y, geom_.plug_closed);
-    const bool depth_out = geom_.has_depth_walls && (z < 0.0 || z > geom_.depth);
+    // Outside: the centre deeper behind a wall's surface than the overlap limit allows (delta > limit R,
+    // i.e. more than (limit − 1) R behind it), above the silo, or as far through the front or back wall.
+    const double depth = (kOverlapLimit - 1.0) * p_.radius[i];
+    const Wall* through = walls_.behind(x, y, geom_.plug_closed, depth);
+    const bool depth_out = geom_.has_depth_walls && (z < -depth || z > geom_.depth + depth);
     if (through || depth_out || y > geom_.height + 10 * cfg_.diameter_m) {
       std::ostringstream where;
       where << "left the silo through a wall";
@@ -215,7 +217,7 @@ void Engine::check_state() {
       if (r >= kOverlapLimit) {
         std::ostringstream s;
         s << "overlaps particle " << nl_.tag_j[k] << " by delta/R = " << r
-          << ", beyond the contact model's range (centres closer than one radius)";
+          << ", beyond the contact model's range (centres within a twentieth of a diameter: passing through each other)";
         fail(nl_.tag_i[k], s.str());
       }
     }

@@ -2,6 +2,10 @@
 // open over the outlet, whose edges are real corners (lines along z at (x_left, 0) and (x_right, 0));
 // while the plug is in, it is one plane across the outlet. One history slot for the floor, its corners
 // and the plug: a sphere that rolls from the floor over a corner keeps its contact.
+// Below the floor beside the outlet is outside the silo. A centre there nearer to the line below an
+// outlet edge than to the floor's top has left through the outlet and drifted under the edge (grains
+// squeezed out at the paper's G = 10 g, E = 1e4): it feels no floor and falls to the exit plane. One
+// nearer to the top was pressed into the floor from above and is pushed back up.
 // Above a hopper the floor is the plug alone (the wedge's walls end at the outlet's edges, and those
 // ends are the corners): across [x_left, x_right] while it is in, nothing once it is out.
 #pragma once
@@ -24,6 +28,8 @@ class FloorWall final : public Wall {
   std::vector<Polyline> outline(bool plug_closed) const override;
   // The line y = 0 and below it (the floor goes on under the side walls; the corners and the plug lie on it).
   std::array<double, 4> bounds() const override { return {-1e300, 1e300, -1e300, 0.0}; }
+  // Below the floor beside the outlet (y < 0): nearer to the line below an edge than to the top.
+  bool under_an_edge(double x, double y) const { return (x <= x_left_ ? x_left_ - x : x - x_right_) < -y; }
 
  private:
   std::string id_;
@@ -48,13 +54,15 @@ inline WallPoint FloorWall::nearest_point(double x, double y, bool plug_closed) 
     // Out of the plug: the outlet is open down to the inclines' ends; below y = 0 on either side of it
     // is the silo's floor slab (a centre there is outside, as under a flat silo's floor).
     if (!plug_closed) {
-      if (y < 0.0 && (x < x_left_ || x > x_right_)) return {y, 0.0, 1.0};
+      if (y < 0.0 && (x < x_left_ || x > x_right_) && !under_an_edge(x, y)) return {y, 0.0, 1.0};
       return {std::numeric_limits<double>::infinity(), 0.0, 1.0};
     }
     if (x < x_left_ || x > x_right_) return corner(x < x_left_ ? x_left_ : x_right_, x, y);
     return {y, 0.0, 1.0};
   }
-  if (plug_closed || x <= x_left_ || x >= x_right_) return {y, 0.0, 1.0};
+  if (plug_closed) return {y, 0.0, 1.0};
+  if (x <= x_left_ || x >= x_right_)
+    return y < 0.0 && under_an_edge(x, y) ? WallPoint{std::numeric_limits<double>::infinity(), 0.0, 1.0} : WallPoint{y, 0.0, 1.0};
   return corner((x - x_left_ < x_right_ - x) ? x_left_ : x_right_, x, y);
 }
 

@@ -54,9 +54,9 @@ bool WallList::within(double x, double y, double reach, bool plug_closed) const 
   return false;
 }
 
-const Wall* WallList::behind(double x, double y, bool plug_closed) const {
+const Wall* WallList::behind(double x, double y, bool plug_closed, double depth) const {
   for (std::size_t k = 0; k < walls_.size(); ++k)
-    if (near_bounds(k, x, y, 0.0) && nearest(k, x, y, plug_closed).distance < 0.0) return walls_[k].get();
+    if (near_bounds(k, x, y, depth) && nearest(k, x, y, plug_closed).distance < -depth) return walls_[k].get();
   return nullptr;
 }
 

@@ -52,8 +52,8 @@ class WallList {
 
   // Whether centre (x, y) lies within `reach` of any of those walls' surfaces.
   bool within(double x, double y, double reach, bool plug_closed) const;
-  // The wall a centre is behind (signed distance < 0), or nullptr: outside the silo through it.
-  const Wall* behind(double x, double y, bool plug_closed) const;
+  // The wall a centre is more than `depth` behind (signed distance < −depth), or nullptr: outside the silo through it.
+  const Wall* behind(double x, double y, bool plug_closed, double depth = 0.0) const;
   // The box width minus what the walls take at height y, m (analysis's bin volume).
   double open_width_m(double y) const;
   // Every wall's outline, in slot order.

@@ -165,12 +165,13 @@ TEST(Cli, TheHopperSceneRunsAndDrains) {
   EXPECT_LT(j["max_overlap_ratio"].get<double>(), 0.3);
 }
 
-// The paper's high-G, low-E corner (issue 13): with the default drag of 2 /s the settle's collapse
-// sends a grain through the back wall at t = 0.35 s (docs/sweep.md); the settle is tried again with
-// 2.2 sqrt(g G / d) = 30.8 /s, carries, and the run says so and records the drag it used.
+// Softer than the paper's high-G, low-E corner (issue 13; that corner now settles with the default
+// drag, docs/sweep.md): at G = 20, E = 2e3 the default drag of 2 /s lets the settle's collapse press a
+// grain through the plug (t = 0.45 s); the settle is tried again with 2.2 sqrt(g G / d) = 30.8 /s,
+// carries, and the run says so and records the drag it used.
 TEST(Cli, AHighGammaSettleIsCarriedByMoreDragAndSaysSo) {
   const std::string out = fresh_dir("cli-settle-retry");
-  const Result r = run_silo("run --set G=20 --set E=1e4 --set particles.count=1500 --set protocol.drain_time_s=0.1 --no-render --out " + out);
+  const Result r = run_silo("run --set G=20 --set E=2e3 --set particles.count=1500 --set protocol.drain_time_s=0.1 --no-render --out " + out);
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("settling again with a drag of 30.8 /s"), std::string::npos) << r.output;
   const nlohmann::json j = nlohmann::json::parse(std::ifstream(out + "/summary.json"));

@@ -61,9 +61,9 @@ TEST_P(Ladder, EnergyKeptWithoutDamping) {
 
 // The hard cases at 20 g, as hard_cases_test.cpp runs the reference: the softest (E = 1e4,
 // overlaps far beyond Hertz's validity) and the stiffest (E = 1e7).
-// The strict 2D model cannot carry the softest case: without the front and back walls, whose
-// friction holds part of the column (Janssen), the floor takes more of the weight and a sphere
-// is pressed through it (delta > R). The engine must then stop with the step and the particle.
+// The strict 2D model carries the softest case too, deeper: without the front and back walls, whose
+// friction holds part of the column (Janssen), the floor takes more of the weight (delta > R; it
+// stopped there while the model's range ended at delta = R).
 TEST_P(Ladder, HardCasesAtTwentyG) {
   for (double E : {1e4, 1e7}) {
     SimConfig c = testing::small_silo_config();
@@ -74,20 +74,6 @@ TEST_P(Ladder, HardCasesAtTwentyG) {
     c = with_rung(c, GetParam());
     ASSERT_TRUE(validate(c).empty()) << GetParam().name << " E = " << E;
     Engine e(c);
-    if (c.dimension == Dimension::Strict2D && E < 1e5) {
-      try {
-        settle(e);
-        open_and_reset(e);
-        e.step(static_cast<int>(0.2 / c.dt_s));
-        ADD_FAILURE() << GetParam().name << ": expected the softest case to leave the model's range";
-      } catch (const SimError& err) {
-        const std::string m = err.what();
-        EXPECT_NE(m.find("step "), std::string::npos) << m;
-        EXPECT_NE(m.find("particle "), std::string::npos) << m;
-        std::printf("%-18s E = %.0e: stops as it must: %s\n", GetParam().name, E, m.c_str());
-      }
-      continue;
-    }
     settle(e);
     open_and_reset(e);
     ASSERT_NO_THROW(e.step(static_cast<int>(0.2 / c.dt_s))) << GetParam().name << " E = " << E;
@@ -100,7 +86,8 @@ TEST_P(Ladder, HardCasesAtTwentyG) {
         EXPECT_EQ(s.z[i], 0.5 * c.depth_m);
       }
     }
-    EXPECT_LT(e.max_overlap_seen(), 1.0) << GetParam().name << " E = " << E;
+    // Quasi-2D: below R (0.85 at E = 1e4); strict 2D: deeper (1.1), inside the range (1.9).
+    EXPECT_LT(e.max_overlap_seen(), c.dimension == Dimension::Strict2D ? Engine::kOverlapLimit : 1.0) << GetParam().name << " E = " << E;
     EXPECT_GT(e.exits().size(), 0u) << GetParam().name << " E = " << E;
     std::printf("%-18s E = %.0e: dt = %.2e s, max delta/R = %.3f, %zu out in 0.2 s\n", GetParam().name, E, c.dt_s,
                 e.max_overlap_seen(), e.exits().size());

@@ -75,5 +75,24 @@ TEST(Floor, ParticleFallingThroughOutletIsCounted) {
   EXPECT_NEAR(e.exits()[0].time_s, std::sqrt(6.0 / 9.8), 2e-4);
 }
 
+// Below the floor beside the outlet is outside the silo. A sphere 0.4 m down and 0.1 m beside the
+// outlet's edge x_l = 8 (nearer to the line below the edge than to the floor's top) left through the
+// outlet and drifted under the edge: it feels no floor, falls to the exit plane and is counted. Before,
+// the floor's top pushed it from delta/R = 1.8, beyond the model's range (the paper scene at G = 10 g,
+// E = 1e4 stopped so at 1.63 s of drain: "left the silo through a wall (floor)" at 0.04 m beside the
+// edge, 0.81 m down). One 0.1 m down and 0.5 m beside it was pressed into the floor from above: the
+// top pushes it up from delta = R + 0.1.
+TEST(Floor, ASphereUnderAnOutletEdgeHasLeftAndOnePressedIntoTheFloorIsPushedUp) {
+  SimConfig c = floor_config();
+  Engine under = make_engine(c, {{7.9, -0.4, 0.55}}, /*outlet_open=*/true);
+  EXPECT_NEAR(under.particles().fy[0], -M_PI / 6.0 * 9.8, 1e-9);  // gravity alone
+  EXPECT_EQ(under.particles().fx[0], 0.0);
+  under.step(5000);  // 0.6 m of free fall: 0.35 s
+  ASSERT_EQ(under.exits().size(), 1u);
+  Engine pressed = make_engine(box_config(), {{7.5, -0.1, 0.55}}, /*outlet_open=*/true);
+  EXPECT_EQ(pressed.particles().fx[0], 0.0);
+  EXPECT_NEAR(pressed.particles().fy[0], 98.0 / 135.0 * 1e5 * std::sqrt(0.5 * 0.6) * 0.6, 1e-9 * pressed.particles().fy[0]);
+}
+
 }  // namespace
 }  // namespace silo::sim
