@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <tuple>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -331,7 +332,12 @@ int sweep_merge_command(const GlobalOptions& g, const SweepOptions& o) {
   // Every sweep.json and sweep.shard-I-of-N.json in the given folders: their rows, each (point, replica)
   // once, in grid order; the per-point means computed again; one sweep.json / sweep.csv in --out.
   std::vector<nlohmann::json> tables;
-  for (const std::string& d : o.merge) {
+  auto status_rank = [](const nlohmann::json& row) {
+    const std::string st = row.value("status", "missing");
+    return st == "completed" ? 3 : st == "missing" ? 0 : st == "failed" ? 1 : 2;
+  };
+  for (std::size_t folder = 0; folder < o.merge.size(); ++folder) {
+    const std::string& d = o.merge[folder];
     if (!fs::is_directory(d)) throw std::runtime_error("--merge " + d + ": not a folder");
     for (const auto& e : fs::directory_iterator(d)) {
       const std::string n = e.path().filename().string();
@@ -339,11 +345,21 @@ int sweep_merge_command(const GlobalOptions& g, const SweepOptions& o) {
         nlohmann::json t = read_summary(e.path());
         if (!t.is_object() || !t.contains("rows")) throw std::runtime_error(e.path().string() + ": not a sweep table");
         t["_from"] = e.path().string();
+        t["_folder"] = folder;
         tables.push_back(std::move(t));
       }
     }
   }
   if (tables.empty()) throw std::runtime_error("--merge: no sweep.json or sweep.shard-*.json in the given folders");
+  // In each folder (in the order given) its merged sweep.json first, then its shards by name: the
+  // directory's own order is arbitrary.
+  std::stable_sort(tables.begin(), tables.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
+    const fs::path pa = a["_from"].get<std::string>(), pb = b["_from"].get<std::string>();
+    const auto key = [](const nlohmann::json& t, const fs::path& p) {
+      return std::make_tuple(t["_folder"].get<std::size_t>(), p.filename() != "sweep.json", p.filename().string());
+    };
+    return key(a, pa) < key(b, pb);
+  });
   const nlohmann::json& first = tables.front()["sweep"];
   std::map<std::pair<int, int>, nlohmann::json> rows;  // (point, replica) -> row
   std::vector<std::string> from;
@@ -356,7 +372,10 @@ int sweep_merge_command(const GlobalOptions& g, const SweepOptions& o) {
     for (nlohmann::json row : t["rows"]) {
       row["dir"] = (base / row["dir"].get<std::string>()).lexically_normal().string();
       const std::pair<int, int> key{row["point"].get<int>(), row["replica"].get<int>()};
-      rows[key] = std::move(row);  // a later copy of the same run wins
+      // A finished copy of a run wins over one that is not (a folder's sweep.json from before a shard
+      // finished the run again lists it as missing or failed); among equals the later table.
+      auto it = rows.find(key);
+      if (it == rows.end() || status_rank(row) >= status_rank(it->second)) rows[key] = std::move(row);
     }
   }
   std::vector<nlohmann::json> ordered;

@@ -196,6 +196,24 @@ TEST(SweepCli, TableResumeAndShards) {
   merged_means.erase("wall_time_s");  // the only column that differs between two runs of the same point
   serial_means.erase("wall_time_s");
   EXPECT_EQ(merged_means, serial_means);
+  // A finished copy of a run wins over one that is not, whatever the order of the folder's tables: a
+  // sweep.json left from before the shards finished (its rows missing) does not hide them, and a
+  // stale shard table (a run failed there, since finished) does not hide a finished sweep.json.
+  {
+    nlohmann::json stale = mt;
+    for (auto& row : stale["rows"]) row["status"] = "missing", row["dir"] = fs::relative(row["dir"].get<std::string>(), sh).string();
+    std::ofstream(sh + "/sweep.json") << stale.dump(2);
+    const Result again = run_silo("sweep --merge " + sh + " --out " + dir + "/merged-again");
+    ASSERT_EQ(again.code, 0) << again.output;
+    for (const auto& row : read_json(dir + "/merged-again/sweep.json")["rows"]) EXPECT_EQ(row["status"], "completed");
+    std::ofstream(sh + "/sweep.json") << read_json(dir + "/merged-again/sweep.json").dump(2);
+    nlohmann::json failed = read_json(sh + "/sweep.shard-2-of-2.json");
+    for (auto& row : failed["rows"]) row["status"] = "failed";
+    std::ofstream(sh + "/sweep.shard-2-of-2.json") << failed.dump(2);
+    const Result third = run_silo("sweep --merge " + sh + " --out " + dir + "/merged-third");
+    ASSERT_EQ(third.code, 0) << third.output;
+    for (const auto& row : read_json(dir + "/merged-third/sweep.json")["rows"]) EXPECT_EQ(row["status"], "completed");
+  }
   // A shard alone is an incomplete sweep, and says so (exit 3).
   const Result half = run_silo("sweep --merge " + dir + "/half --out " + dir + "/half");
   EXPECT_NE(half.code, 0);
