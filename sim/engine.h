@@ -103,7 +103,7 @@ class Engine {
   // Hertz itself is defined up to delta = 2R (LAMMPS's pair force runs on to there), and silo's walls
   // push a centre behind their surface back out. Beyond 1 (the old limit) run only the paper's
   // high-G, low-E corners: on the paper scene at E = 1e4, G = 10 g settles to 1.17 and drains at up
-  // to 1.22, G = 20 g settles to 1.41 and drains at up to 1.74 (bulk phi 3.6: the spheres
+  // to 1.17, G = 20 g settles to 1.41 and drains at up to 1.55 (bulk phi 3.6: the spheres
   // interpenetrate; docs/sweep.md, "The high-G, low-E corners").
   static constexpr double kOverlapLimit = 1.9;
 

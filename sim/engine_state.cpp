@@ -195,9 +195,9 @@ void Engine::check_state() {
     const double x = p_.x[i], y = p_.y[i], z = p_.z[i];
     // Outside: the centre deeper behind a wall's surface than the overlap limit allows (delta > limit R,
     // i.e. more than (limit − 1) R behind it), above the silo, or as far through the front or back wall.
-    const double depth = (kOverlapLimit - 1.0) * p_.radius[i];
-    const Wall* through = walls_.behind(x, y, geom_.plug_closed, depth);
-    const bool depth_out = geom_.has_depth_walls && (z < -depth || z > geom_.depth + depth);
+    const double behind_limit = (kOverlapLimit - 1.0) * p_.radius[i];
+    const Wall* through = walls_.behind(x, y, geom_.plug_closed, behind_limit);
+    const bool depth_out = geom_.has_depth_walls && (z < -behind_limit || z > geom_.depth + behind_limit);
     if (through || depth_out || y > geom_.height + 10 * cfg_.diameter_m) {
       std::ostringstream where;
       where << "left the silo through a wall";
