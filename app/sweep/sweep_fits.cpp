@@ -201,21 +201,33 @@ SweepFits fit_sweep(const nlohmann::json& table) {
     claim("c < c0 everywhere", n == 0 ? "cannot tell" : (below == n ? "agrees" : "differs"),
           std::to_string(below) + " of " + std::to_string(n) + " resolved points below c0; largest c/c0 = " + fmt(worst));
   }
-  // Softer systems give slower, less frequent waves: at fixed G and D, c and f rise with E.
+  // Softer systems give slower, less frequent waves: at fixed G and D, c and f rise with E. A pair that
+  // falls by less than 2 combined errors is within its errors, not against the claim.
   {
     std::map<std::pair<double, double>, std::vector<const SweepPointValues*>> groups;
     for (const auto& p : P) groups[{p.gravity_g, p.outlet_width_m}].push_back(&p);
-    int pairs_c = 0, up_c = 0, pairs_f = 0, up_f = 0;
+    int pairs_c = 0, up_c = 0, down_c = 0, pairs_f = 0, up_f = 0, down_f = 0;
+    auto compare = [](double lo, double lo_err, double hi, double hi_err, int& pairs, int& up, int& down) {
+      ++pairs;
+      up += hi > lo;
+      down += lo - hi > 2.0 * std::hypot(lo_err, hi_err);
+    };
     for (auto& [key, g] : groups) {
       std::sort(g.begin(), g.end(), [](auto* a, auto* b) { return a->youngs_modulus_pa < b->youngs_modulus_pa; });
       for (std::size_t i = 1; i < g.size(); ++i) {
-        if (g[i - 1]->c_n > 0 && g[i]->c_n > 0) ++pairs_c, up_c += g[i]->c > g[i - 1]->c;
-        if (g[i - 1]->f_n > 0 && g[i]->f_n > 0) ++pairs_f, up_f += g[i]->f > g[i - 1]->f;
+        const SweepPointValues &a = *g[i - 1], &b = *g[i];
+        if (a.c_n > 0 && b.c_n > 0) compare(a.c, a.c_err, b.c, b.c_err, pairs_c, up_c, down_c);
+        if (a.f_n > 0 && b.f_n > 0) compare(a.f, a.f_err, b.f, b.f_err, pairs_f, up_f, down_f);
       }
     }
-    const std::string m = "c rises with E in " + std::to_string(up_c) + " of " + std::to_string(pairs_c) +
-                          " neighbouring pairs at fixed G and D, f in " + std::to_string(up_f) + " of " + std::to_string(pairs_f);
-    claim("softer systems have slower, less frequent waves", pairs_c == 0 ? "cannot tell" : (up_c == pairs_c && up_f == pairs_f ? "agrees" : "differs"), m);
+    auto within = [](int pairs, int up, int down) {
+      return pairs - up - down > 0 ? " (" + std::to_string(pairs - up - down) + " lower within 2 combined errors)" : std::string();
+    };
+    const std::string m = "c rises with E in " + std::to_string(up_c) + " of " + std::to_string(pairs_c) + within(pairs_c, up_c, down_c) +
+                          " neighbouring pairs at fixed G and D, f in " + std::to_string(up_f) + " of " + std::to_string(pairs_f) +
+                          within(pairs_f, up_f, down_f) + "; beyond their errors lower in " + std::to_string(down_c) + " (c) and " +
+                          std::to_string(down_f) + " (f)";
+    claim("softer systems have slower, less frequent waves", pairs_c == 0 ? "cannot tell" : (down_c == 0 && down_f == 0 ? "agrees" : "differs"), m);
   }
   // No dependence on D: at fixed G and E, the c of different D within 2 combined errors.
   {

@@ -139,3 +139,23 @@ TEST(SweepFigures, SevenFiguresAndAReportThatNamesThem) {
   EXPECT_NE(s.find("![c_vs_gamma](figures/c_vs_gamma.png)"), std::string::npos);
   fs::remove_all(dir);
 }
+
+// Softer systems have less frequent waves: a pair whose f falls by less than 2 combined errors (1 % each
+// here: the replicas' spread) is within its errors and the claim holds; one that falls by 20 % is against
+// it. The pair: G = 1, D = 6 at E = 1e6 and 1e7 (points 12 and 14), f made 2 % and then 20 % lower at 1e7.
+TEST(SweepFits, AFrequencyLowerWithinItsErrorsDoesNotTurnTheSofterClaim) {
+  for (const double ratio : {0.98, 0.8}) {
+    nlohmann::json t = synthetic_table();
+    const double f12 = t["points"][12]["means"]["wave_frequency_hz"]["mean"].get<double>();
+    t["points"][14]["means"]["wave_frequency_hz"] = {{"n", 2}, {"mean", ratio * f12}, {"spread", 0.01 * ratio * f12}};
+    t["points"][14]["means"]["wave_frequency_err_hz"] = {{"n", 2}, {"mean", 0.02 * ratio * f12}, {"spread", 0}};
+    const SweepClaim& c = claim_of(fit_sweep(t), "softer systems");
+    if (ratio > 0.9) {
+      EXPECT_EQ(c.verdict, "agrees") << c.measured;
+      EXPECT_NE(c.measured.find("(1 lower within 2 combined errors)"), std::string::npos) << c.measured;
+    } else {
+      EXPECT_EQ(c.verdict, "differs") << c.measured;
+      EXPECT_NE(c.measured.find("lower in 0 (c) and 1 (f)"), std::string::npos) << c.measured;
+    }
+  }
+}
