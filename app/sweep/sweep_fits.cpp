@@ -1,5 +1,7 @@
 #include "app/sweep/sweep_fits.h"
 
+#include "app/sweep/sweep_spec.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -86,9 +88,9 @@ std::vector<SweepPointValues> sweep_point_values(const nlohmann::json& table) {
     auto mean_of = [&](const char* c) { return m.contains(c) ? num(m[c], "mean") : kNaN; };
     if (first_row.count(v.label)) {
       const nlohmann::json& r = *first_row[v.label];
-      v.gravity_g = num(r, "gravity_g");
-      v.youngs_modulus_pa = num(r, "youngs_modulus_pa");
-      v.outlet_width_m = num(r, "outlet_width_m");
+      v.gravity_g = round_to_12_digits(num(r, "gravity_g"));
+      v.youngs_modulus_pa = round_to_12_digits(num(r, "youngs_modulus_pa"));
+      v.outlet_width_m = round_to_12_digits(num(r, "outlet_width_m"));
       v.diameter_m = num(r, "diameter_m", 1.0);
     }
     v.gamma = mean_of("gamma");

@@ -19,15 +19,6 @@ std::runtime_error bad(const std::string& file, const std::string& what) {
   return std::runtime_error(file + ": " + what + " (docs/sweep.md lists the form)");
 }
 
-// A range's values rounded to 12 significant digits: 1e4 * 1000^(1/3) is 99999.99999999999 in
-// floating point, a scene that differs from E = 1e5 in its last bit (its own settled packing, and
-// another realisation of the same physics); rounded, it is 1e5, the value a person means.
-double round_to_12_digits(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.12g", v);
-  return std::strtod(b, nullptr);
-}
-
 std::string number_text(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%.6g", v);
@@ -44,6 +35,12 @@ std::vector<double> numbers(const toml::array& a, const std::string& file, const
 }
 
 }  // namespace
+
+double round_to_12_digits(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.12g", v);
+  return std::strtod(b, nullptr);
+}
 
 std::vector<std::string> SweepPoint::sets() const {
   std::vector<std::string> s;

@@ -48,6 +48,12 @@ struct SweepPoint {
 
 // Reads and checks a sweep file (SceneError-style std::runtime_error naming the file and the entry).
 SweepSpec read_sweep(const std::string& path);
+
+// v rounded to 12 significant digits: 1e4 * 1000^(1/3) is 99999.99999999999 in floating point, a scene
+// that differs from E = 1e5 in its last bit (its own settled packing, and another realisation of the
+// same physics); rounded, it is 1e5, the value a person means. Ranges are rounded so, and the fits and
+// figures group points by their rounded scene values (runs made before ranges were rounded join theirs).
+double round_to_12_digits(double v);
 // Every point of the grid.
 std::vector<SweepPoint> sweep_points(const SweepSpec& spec);
 // The share of shard i of n (1 ≤ i ≤ n): the points whose position in `points` ≡ i − 1 (mod n).

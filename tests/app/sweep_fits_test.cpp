@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "app/sweep/sweep_figures.h"
@@ -158,4 +159,18 @@ TEST(SweepFits, AFrequencyLowerWithinItsErrorsDoesNotTurnTheSofterClaim) {
       EXPECT_NE(c.measured.find("lower in 0 (c) and 1 (f)"), std::string::npos) << c.measured;
     }
   }
+}
+
+// Runs made before ranges were rounded ran at E = 99999.99999999999 (1e4 * 1000^(1/3)): the fits group
+// them with E = 1e5 (one series in the figures, one group in the claims), not as an E of their own.
+TEST(SweepFits, ARunAtAnUnroundedRangeValueJoinsItsRoundedGroup) {
+  nlohmann::json t = synthetic_table();
+  for (auto& row : t["rows"])
+    if (row["youngs_modulus_pa"] == 1e5 && row["gravity_g"] == 1.0) row["youngs_modulus_pa"] = 1e4 * std::cbrt(1000.0) * (1 - 1e-16);
+  ASSERT_NE(t["rows"][20]["youngs_modulus_pa"].get<double>(), 1e5);  // G = 1, E = "1e5", D = 6
+  const SweepFits f = fit_sweep(t), plain = fit_sweep(synthetic_table());
+  std::set<double> e_values;
+  for (const auto& p : f.points) e_values.insert(p.youngs_modulus_pa);
+  EXPECT_EQ(e_values, (std::set<double>{1e4, 1e5, 1e6, 1e7}));
+  EXPECT_EQ(claim_of(f, "softer systems").measured, claim_of(plain, "softer systems").measured);
 }
