@@ -205,14 +205,16 @@ TEST(SweepCli, TableResumeAndShards) {
     std::ofstream(sh + "/sweep.json") << stale.dump(2);
     const Result again = run_silo("sweep --merge " + sh + " --out " + dir + "/merged-again");
     ASSERT_EQ(again.code, 0) << again.output;
-    for (const auto& row : read_json(dir + "/merged-again/sweep.json")["rows"]) EXPECT_EQ(row["status"], "completed");
-    std::ofstream(sh + "/sweep.json") << read_json(dir + "/merged-again/sweep.json").dump(2);
+    const nlohmann::json merged_again = read_json(dir + "/merged-again/sweep.json");
+    for (const auto& row : merged_again["rows"]) EXPECT_EQ(row["status"], "completed");
+    std::ofstream(sh + "/sweep.json") << merged_again.dump(2);
     nlohmann::json failed = read_json(sh + "/sweep.shard-2-of-2.json");
     for (auto& row : failed["rows"]) row["status"] = "failed";
     std::ofstream(sh + "/sweep.shard-2-of-2.json") << failed.dump(2);
     const Result third = run_silo("sweep --merge " + sh + " --out " + dir + "/merged-third");
     ASSERT_EQ(third.code, 0) << third.output;
-    for (const auto& row : read_json(dir + "/merged-third/sweep.json")["rows"]) EXPECT_EQ(row["status"], "completed");
+    const nlohmann::json merged_third = read_json(dir + "/merged-third/sweep.json");
+    for (const auto& row : merged_third["rows"]) EXPECT_EQ(row["status"], "completed");
   }
   // A shard alone is an incomplete sweep, and says so (exit 3).
   const Result half = run_silo("sweep --merge " + dir + "/half --out " + dir + "/half");
